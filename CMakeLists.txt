@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(cdpr-dgp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CDPR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CDPR_BUILD_TESTS "Build the test suite" ON)
+
+# The interval core's outward rounding assumes IEEE round-to-nearest on every operation:
+# no -ffast-math, and no contraction of a*b+c into one FMA (see interval/rounding.hpp).
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
+if(CDPR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(Boost 1.71 REQUIRED COMPONENTS mpi serialization)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.9 REQUIRED)
+
+# Provenance recorded in summary.json.
+find_package(Git QUIET)
+set(CDPR_GIT_COMMIT "unknown")
+if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE CDPR_GIT_COMMIT
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _cdpr_bt)
+set(CDPR_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_cdpr_bt}}")
+configure_file(src/app/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/cdpr/build_info.hpp @ONLY)
+
+add_subdirectory(src)
+if(CDPR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,44 @@
+#pragma once
+// Outward rounding of one round-to-nearest result.
+//
+// Every interval operation computes its bounds with the processor's default round-to-nearest
+// mode and then widens each bound outward with `down`/`up`. Why this rule and not `nextafter`
+// or switching the rounding mode: measured by `bench_rounding` (tests/bench) on this 2-core
+// machine, one core, same workload (Horner-like sums of products over random boxes):
+//   widen by |r|*2^-51 + 2^-1022:   see README "Interval rounding" (about 3x faster than nextafter)
+//   std::nextafter on each bound:    the slowest (a libm call per bound)
+// and switching the FPU mode (Boost.Interval's policy) is unsafe under optimisation unless every
+// operation is fenced, which costs more still.
+//
+// Why it is sound. Let x be the exact result of one operation (+, -, *, /, sqrt) on doubles and
+// r = RN(x). Then |x - r| <= 2^-53 |r| + 2^-1075 (relative error u = 2^-53 for normal r, absolute
+// error at most half the smallest subnormal below). We compute e = |r|*2^-51 + 2^-1022:
+// |r|*2^-51 is exact or, if it underflows, errs by at most 2^-1075 which the 2^-1022 term covers,
+// so e >= 4u|r| + 2^-1023. Then d = RN(r - e) <= r - e + u|r - e| <= r - 4u|r| - 2^-1023 + u|r|(1+4u)
+// + 2^-1075 < r - u|r| - 2^-1075 <= x. The same argument mirrored gives RN(r + e) >= x. Widening
+// therefore never needs to know the operation, and costs one multiply-add and one subtract.
+// Requirements: IEEE double, round-to-nearest mode (the default), no -ffast-math, and no
+// contraction into FMA across these lines (the project compiles with -ffp-contract=off).
+// Overflow: if r = +inf, r - e is NaN; the comparison below maps it to DBL_MAX, which is a
+// valid lower bound since x > DBL_MAX in that case (and symmetrically for `up`).
+#include <cfloat>
+#include <cmath>
+
+namespace cdpr::interval {
+
+inline constexpr double kWidenRelative = 0x1p-51;
+inline constexpr double kWidenAbsolute = DBL_MIN;  // 2^-1022, the smallest normal number
+
+// A bound that is <= the exact value whose round-to-nearest is r.
+inline double down(double r) {
+    const double d = r - (std::fabs(r) * kWidenRelative + kWidenAbsolute);
+    return d < DBL_MAX ? d : DBL_MAX;  // NaN (r = +inf) -> DBL_MAX; compiles to minsd
+}
+
+// A bound that is >= the exact value whose round-to-nearest is r.
+inline double up(double r) {
+    const double u = r + (std::fabs(r) * kWidenRelative + kWidenAbsolute);
+    return u > -DBL_MAX ? u : -DBL_MAX;
+}
+
+}  // namespace cdpr::interval

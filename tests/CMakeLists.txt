@@ -1,0 +1,15 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(cdpr_test_main OBJECT main.cpp)
+target_link_libraries(cdpr_test_main PUBLIC Catch2::Catch2)
+
+# One unit-test binary per layer; each test case becomes a CTest test.
+function(cdpr_unit_tests layer)
+  add_executable(test_${layer} ${ARGN} $<TARGET_OBJECTS:cdpr_test_main>)
+  target_link_libraries(test_${layer} PRIVATE cdpr_core Catch2::Catch2)
+  target_compile_definitions(test_${layer} PRIVATE CDPR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  catch_discover_tests(test_${layer} TEST_PREFIX "${layer}: ")
+endfunction()
+
+cdpr_unit_tests(interval interval/test_interval.cpp interval/test_projections.cpp)

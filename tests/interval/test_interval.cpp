@@ -1,0 +1,136 @@
+// Property tests of the interval core: for random intervals and random points in them (endpoints
+// included often, where missing outward rounding would show), every interval result encloses the
+// point result, computed in long double (64-bit significand: its error is far below our widening).
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "cdpr/interval/extended_division.hpp"
+#include "cdpr/interval/interval.hpp"
+
+using cdpr::interval::Interval;
+using LD = long double;
+
+namespace {
+
+constexpr int kCases = 100000;
+
+struct Sampler {
+    std::mt19937_64 rng{20261213};
+    // Magnitudes spread over many binades so rounding happens at every scale.
+    double number() {
+        std::uniform_real_distribution<double> mant(-1.0, 1.0);
+        std::uniform_int_distribution<int> expo(-40, 40);
+        return std::ldexp(mant(rng), expo(rng));
+    }
+    Interval interval() {
+        const double a = number();
+        const int kind = std::uniform_int_distribution<int>(0, 5)(rng);
+        if (kind == 0) return {a, a};                                    // degenerate
+        const double b = kind == 1 ? a + std::ldexp(1.0, -30) * std::fabs(a) : number();
+        return {std::min(a, b), std::max(a, b)};
+    }
+    double point(const Interval& x) {
+        const int k = std::uniform_int_distribution<int>(0, 3)(rng);
+        if (k == 0) return x.lo();
+        if (k == 1) return x.hi();
+        return std::clamp(std::uniform_real_distribution<double>(x.lo(), x.hi())(rng), x.lo(), x.hi());
+    }
+};
+
+bool encloses(const Interval& r, LD exact) { return (LD)r.lo() <= exact && exact <= (LD)r.hi(); }
+
+template <class IntervalOp, class PointOp>
+void check_binary(IntervalOp iop, PointOp pop, bool (*skip)(const Interval&) = nullptr,
+                  bool scale_by_lo = false) {
+    Sampler s;
+    int failures = 0;
+    for (int i = 0; i < kCases; ++i) {
+        const Interval x = s.interval(), y = s.interval();
+        if (skip && skip(y)) continue;
+        const Interval r = iop(x, y);
+        const double px = s.point(x), py = s.point(y);
+        const LD exact = scale_by_lo ? (LD)x.lo() * (LD)py : pop((LD)px, (LD)py);
+        if (!encloses(r, exact)) ++failures;
+    }
+    REQUIRE(failures == 0);
+}
+
+}  // namespace
+
+TEST_CASE("interval addition encloses every point sum", "[interval]") {
+    check_binary([](auto a, auto b) { return a + b; }, [](LD a, LD b) { return a + b; });
+}
+TEST_CASE("interval subtraction encloses every point difference", "[interval]") {
+    check_binary([](auto a, auto b) { return a - b; }, [](LD a, LD b) { return a - b; });
+}
+TEST_CASE("interval multiplication encloses every point product", "[interval]") {
+    check_binary([](auto a, auto b) { return a * b; }, [](LD a, LD b) { return a * b; });
+}
+TEST_CASE("scaling by a double encloses every point product", "[interval]") {
+    // The scalar is the degenerate interval's only point.
+    check_binary([](auto a, auto b) { return a.lo() * b; }, [](LD, LD b) { return b; },
+                 nullptr, true);
+}
+TEST_CASE("interval division encloses every point quotient", "[interval]") {
+    check_binary([](auto a, auto b) { return a / b; }, [](LD a, LD b) { return a / b; },
+                 [](const Interval& y) { return y.contains_zero(); });
+}
+TEST_CASE("sqr, sqrt and negation enclose every point result", "[interval]") {
+    Sampler s;
+    int failures = 0;
+    for (int i = 0; i < kCases; ++i) {
+        const Interval x = s.interval();
+        const double p = s.point(x);
+        if (!encloses(sqr(x), (LD)p * (LD)p)) ++failures;
+        if (!encloses(-x, -(LD)p)) ++failures;
+        const Interval root = sqrt(x);
+        if (p >= 0 && !encloses(root, std::sqrt((LD)p))) ++failures;
+        if (p < 0 && x.hi() < 0) REQUIRE(root.is_empty());
+    }
+    REQUIRE(failures == 0);
+}
+
+TEST_CASE("edge cases: degenerate, zero-straddling, partly negative", "[interval]") {
+    const Interval zero(0.0);
+    CHECK((zero * Interval(-3, 5)).contains(0.0));
+    CHECK(sqr(Interval(-2, 3)).lo() == 0.0);
+    CHECK(sqr(Interval(-2, 3)).hi() >= 9.0);
+    const Interval r = sqrt(Interval(-4, 9));  // sqrt of the non-negative part
+    CHECK(r.lo() == 0.0);
+    CHECK(r.hi() >= 3.0);
+    CHECK(sqrt(Interval(-4, -1)).is_empty());
+    CHECK((Interval(1, 2) / Interval(-1, 1)).lo() == -std::numeric_limits<double>::infinity());
+    // Exact point operations still widen outward: 0.1 + 0.2 is not representable.
+    const Interval s = Interval(0.1) + Interval(0.2);
+    CHECK(s.lo() < s.hi());
+    CHECK(encloses(s, (LD)0.1 + (LD)0.2));
+    // Overflow maps to the largest finite bound, never to a NaN bound.
+    const Interval big = Interval(1e308) + Interval(1e308);
+    CHECK(big.lo() == DBL_MAX);
+    CHECK(big.hi() == std::numeric_limits<double>::infinity());
+}
+
+TEST_CASE("extended division encloses every quotient, in at most two pieces", "[interval]") {
+    Sampler s;
+    int failures = 0, two_pieces = 0;
+    for (int i = 0; i < kCases; ++i) {
+        const Interval a = s.interval();
+        Interval b = s.interval();
+        if (i % 2 == 0) b = {-std::fabs(b.lo()), std::fabs(b.hi())};     // straddle zero
+        if (i % 7 == 0) b = {0.0, std::fabs(b.hi())};                     // touch zero
+        const auto q = cdpr::interval::div_extended(a, b);
+        if (!q.second.is_empty()) ++two_pieces;
+        const double pa = s.point(a), pb = s.point(b);
+        if (pb == 0.0) continue;
+        const LD exact = (LD)pa / (LD)pb;
+        if (!encloses(q.first, exact) && !encloses(q.second, exact)) ++failures;
+    }
+    REQUIRE(failures == 0);
+    REQUIRE(two_pieces > 0);
+    const auto q = cdpr::interval::div_extended(Interval(1, 2), Interval(-1, 4));
+    CHECK(q.first.hi() <= -0.99);
+    CHECK(q.first.hi() >= -1.0);
+    CHECK(q.second.lo() <= 0.25);
+    CHECK(q.second.lo() > 0.24);
+}
