@@ -1,3 +1,7 @@
 # The library holds every layer but the command line; the app links it.
-add_library(cdpr_core INTERFACE)
-target_include_directories(cdpr_core INTERFACE ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated)
+add_library(cdpr_core
+  expr/graph.cpp
+  expr/tape.cpp
+)
+target_include_directories(cdpr_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(cdpr_core PUBLIC Eigen3::Eigen)

@@ -13,3 +13,4 @@ function(cdpr_unit_tests layer)
 endfunction()
 
 cdpr_unit_tests(interval interval/test_interval.cpp interval/test_projections.cpp)
+cdpr_unit_tests(expr expr/test_tape.cpp)

@@ -1,0 +1,67 @@
+#pragma once
+// A flat, compiled form of a set of equations f_e(x) = 0 built in a Graph: arrays of opcodes and
+// child slots in topological order, one slot per node, and for each equation the sorted list of
+// the nodes it depends on (its cone). Every evaluation is a loop over those arrays with a switch
+// on the opcode: no allocation (scratch space lives in a Workspace the caller owns) and no
+// virtual call. One tape gives point and interval evaluation, HC4-revise (forward-backward
+// projection of one equation onto a box), and the Jacobian by reverse-mode differentiation at a
+// point and over a box.
+#include <cstdint>
+#include <vector>
+
+#include "cdpr/expr/expr.hpp"
+#include "cdpr/interval/box.hpp"
+
+namespace cdpr::expr {
+
+// Scratch space for one thread using a Tape.
+struct Workspace {
+    std::vector<interval::Interval> v, adj;
+    std::vector<double> pv, padj;
+};
+
+class Tape {
+public:
+    Tape() = default;
+    // `equations` are the roots; `num_vars` the number of unknowns (variable indices < num_vars).
+    Tape(const Graph& g, const std::vector<Expr>& equations, int num_vars);
+
+    int num_vars() const { return num_vars_; }
+    int num_equations() const { return static_cast<int>(roots_.size()); }
+    int num_nodes() const { return static_cast<int>(op_.size()); }
+    void prepare(Workspace& w) const;  // sizes a workspace for this tape
+
+    // Enclosure of f_e over the box (entire if a division by an interval holding 0 occurs).
+    interval::Interval eval(int e, const interval::Box& box, Workspace& w) const;
+    double eval(int e, const double* x, Workspace& w) const;
+
+    // HC4-revise: narrows `box` to the hull of the part of it where f_e = 0 can hold, by one
+    // forward and one backward pass over the equation's cone. False when that part is empty.
+    bool revise(int e, interval::Box& box, Workspace& w) const;
+
+    // f(x) and its Jacobian, row-major num_equations x num_vars.
+    void jacobian(const double* x, double* f, double* J, Workspace& w) const;
+    // Enclosures of f and of its Jacobian over the box. Returns false when some entry is
+    // unbounded (division by or square root near zero), in which case J must not be used.
+    bool jacobian(const interval::Box& box, interval::Interval* f, interval::Interval* J,
+                  Workspace& w) const;
+
+    // Indices of the variables equation e depends on, ascending.
+    std::vector<int> variables_of(int e) const;
+
+private:
+    enum class Forward { Ok, Unbounded, Undefined };
+    template <class T, class Input>
+    Forward forward(int e, const Input& x, T* v) const;
+
+    int num_vars_ = 0;
+    std::vector<Op> op_;
+    std::vector<int> a_, b_;         // child slots (or variable index for Var)
+    std::vector<interval::Interval> const_;
+    std::vector<double> const_mid_;
+    std::vector<int> roots_;
+    std::vector<int> cone_begin_;    // cone of e: cone_[cone_begin_[e] .. cone_begin_[e+1])
+    std::vector<int> cone_;
+};
+
+}  // namespace cdpr::expr

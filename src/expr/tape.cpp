@@ -1,0 +1,229 @@
+#include "cdpr/expr/tape.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "cdpr/interval/projections.hpp"
+
+namespace cdpr::expr {
+
+using interval::Box;
+using interval::Interval;
+
+Tape::Tape(const Graph& g, const std::vector<Expr>& equations, int num_vars) : num_vars_(num_vars) {
+    // Keep only the nodes some equation needs, renumbered in their (topological) order.
+    std::vector<char> used(g.size(), 0);
+    std::vector<int> stack;
+    for (const Expr& e : equations) {
+        if (e.graph() != &g) throw std::invalid_argument("tape: equation from another graph");
+        stack.push_back(e.id());
+    }
+    while (!stack.empty()) {
+        const int id = stack.back();
+        stack.pop_back();
+        if (used[id]) continue;
+        used[id] = 1;
+        const Node& n = g.node(id);
+        if (n.a >= 0) stack.push_back(n.a);
+        if (n.b >= 0) stack.push_back(n.b);
+    }
+    std::vector<int> slot(g.size(), -1);
+    for (int id = 0; id < g.size(); ++id) {
+        if (!used[id]) continue;
+        const Node& n = g.node(id);
+        if (n.op == Op::Var && n.var >= num_vars) throw std::invalid_argument("tape: variable index out of range");
+        slot[id] = num_nodes();
+        op_.push_back(n.op);
+        a_.push_back(n.op == Op::Var ? n.var : (n.a >= 0 ? slot[n.a] : -1));
+        b_.push_back(n.b >= 0 ? slot[n.b] : -1);
+        const_.push_back(n.op == Op::Const ? n.value : Interval(0.0));
+        const_mid_.push_back(n.op == Op::Const ? n.value.mid() : 0.0);
+    }
+    std::vector<char> in_cone(num_nodes());
+    for (const Expr& e : equations) {
+        roots_.push_back(slot[e.id()]);
+        std::fill(in_cone.begin(), in_cone.end(), 0);
+        in_cone[roots_.back()] = 1;
+        for (int i = roots_.back(); i >= 0; --i) {  // children have smaller slots
+            if (!in_cone[i] || op_[i] == Op::Var || op_[i] == Op::Const) continue;
+            in_cone[a_[i]] = 1;
+            if (b_[i] >= 0) in_cone[b_[i]] = 1;
+        }
+        cone_begin_.push_back(static_cast<int>(cone_.size()));
+        for (int i = 0; i < num_nodes(); ++i)
+            if (in_cone[i]) cone_.push_back(i);
+    }
+    cone_begin_.push_back(static_cast<int>(cone_.size()));
+}
+
+void Tape::prepare(Workspace& w) const {
+    w.v.assign(num_nodes(), Interval(0.0));
+    w.adj.assign(num_nodes(), Interval(0.0));
+    w.pv.assign(num_nodes(), 0.0);
+    w.padj.assign(num_nodes(), 0.0);
+}
+
+std::vector<int> Tape::variables_of(int e) const {
+    std::vector<int> vars;
+    for (int k = cone_begin_[e]; k < cone_begin_[e + 1]; ++k)
+        if (op_[cone_[k]] == Op::Var) vars.push_back(a_[cone_[k]]);
+    std::sort(vars.begin(), vars.end());
+    return vars;
+}
+
+namespace {
+inline double sq(double x) { return x * x; }
+inline Interval sq(const Interval& x) { return interval::sqr(x); }
+inline double root(double x) { return std::sqrt(x); }
+inline Interval root(const Interval& x) { return interval::sqrt(x); }
+inline double constant_of(double, const Interval&, double mid) { return mid; }
+inline Interval constant_of(const Interval&, const Interval& c, double) { return c; }
+inline bool divisor_ok(double) { return true; }
+inline bool divisor_ok(const Interval& d) { return !d.contains_zero(); }
+inline bool root_ok(double x) { return x >= 0.0; }
+inline bool root_ok(const Interval& x) { return x.hi() >= 0.0; }
+}  // namespace
+
+// Evaluates the cone of equation e into v. Unbounded: a division by an interval holding 0 (the
+// equation gives no information on this box); Undefined: sqrt of negative numbers only (the
+// equation cannot hold on this box).
+template <class T, class Input>
+Tape::Forward Tape::forward(int e, const Input& x, T* v) const {
+    for (int k = cone_begin_[e]; k < cone_begin_[e + 1]; ++k) {
+        const int i = cone_[k];
+        switch (op_[i]) {
+            case Op::Var: v[i] = x[a_[i]]; break;
+            case Op::Const: v[i] = constant_of(T{}, const_[i], const_mid_[i]); break;
+            case Op::Add: v[i] = v[a_[i]] + v[b_[i]]; break;
+            case Op::Sub: v[i] = v[a_[i]] - v[b_[i]]; break;
+            case Op::Mul: v[i] = v[a_[i]] * v[b_[i]]; break;
+            case Op::Div:
+                if (!divisor_ok(v[b_[i]])) return Forward::Unbounded;
+                v[i] = v[a_[i]] / v[b_[i]];
+                break;
+            case Op::Sqr: v[i] = sq(v[a_[i]]); break;
+            case Op::Sqrt:
+                if (!root_ok(v[a_[i]])) return Forward::Undefined;
+                v[i] = root(v[a_[i]]);
+                break;
+            case Op::Neg: v[i] = -v[a_[i]]; break;
+        }
+    }
+    return Forward::Ok;
+}
+
+Interval Tape::eval(int e, const Box& box, Workspace& w) const {
+    switch (forward(e, box, w.v.data())) {
+        case Forward::Ok: return w.v[roots_[e]];
+        case Forward::Unbounded: return Interval::entire();
+        case Forward::Undefined: break;
+    }
+    return Interval::empty();
+}
+
+double Tape::eval(int e, const double* x, Workspace& w) const {
+    if (forward(e, x, w.pv.data()) != Forward::Ok) return std::numeric_limits<double>::quiet_NaN();
+    return w.pv[roots_[e]];
+}
+
+bool Tape::revise(int e, Box& box, Workspace& w) const {
+    Interval* v = w.v.data();
+    const Forward status = forward(e, box, v);
+    if (status == Forward::Undefined) return false;
+    if (status == Forward::Unbounded) return true;  // no information: keep the box
+    const int r = roots_[e];
+    v[r] = interval::intersect(v[r], Interval(0.0));
+    if (v[r].is_empty()) return false;
+    for (int k = cone_begin_[e + 1] - 1; k >= cone_begin_[e]; --k) {
+        const int i = cone_[k];
+        bool ok = true;
+        switch (op_[i]) {
+            case Op::Var:
+                box[a_[i]] = v[i];
+                break;
+            case Op::Const: break;
+            case Op::Add: ok = interval::project_add(v[i], v[a_[i]], v[b_[i]]); break;
+            case Op::Sub: ok = interval::project_sub(v[i], v[a_[i]], v[b_[i]]); break;
+            case Op::Mul: ok = interval::project_mul(v[i], v[a_[i]], v[b_[i]]); break;
+            case Op::Div: ok = interval::project_div(v[i], v[a_[i]], v[b_[i]]); break;
+            case Op::Sqr: ok = interval::project_sqr(v[i], v[a_[i]]); break;
+            case Op::Sqrt: ok = interval::project_sqrt(v[i], v[a_[i]]); break;
+            case Op::Neg: ok = interval::project_neg(v[i], v[a_[i]]); break;
+        }
+        if (!ok) return false;
+    }
+    return true;
+}
+
+namespace {
+// Reverse sweep of one cone: adj holds d root / d node on exit for every cone node.
+template <class T>
+void reverse(const std::vector<Op>& op, const std::vector<int>& a, const std::vector<int>& b,
+             const int* first, const int* last, const T* v, T* adj) {
+    for (const int* p = first; p != last; ++p) adj[*p] = T(0.0);
+    adj[*(last - 1)] = T(1.0);
+    for (const int* p = last; p != first;) {
+        const int i = *--p;
+        const T d = adj[i];
+        switch (op[i]) {
+            case Op::Var:
+            case Op::Const: break;
+            case Op::Add: adj[a[i]] += d; adj[b[i]] += d; break;
+            case Op::Sub: adj[a[i]] += d; adj[b[i]] -= d; break;
+            case Op::Mul: adj[a[i]] += d * v[b[i]]; adj[b[i]] += d * v[a[i]]; break;
+            case Op::Div:  // d(a/b)/db = -(a/b)/b
+                adj[a[i]] += d / v[b[i]];
+                adj[b[i]] -= d * (v[i] / v[b[i]]);
+                break;
+            case Op::Sqr: adj[a[i]] += d * (T(2.0) * v[a[i]]); break;
+            case Op::Sqrt: adj[a[i]] += d / (T(2.0) * v[i]); break;
+            case Op::Neg: adj[a[i]] -= d; break;
+        }
+    }
+}
+inline bool bounded(double x) { return std::isfinite(x); }
+inline bool bounded(const Interval& x) { return std::isfinite(x.lo()) && std::isfinite(x.hi()); }
+}  // namespace
+
+void Tape::jacobian(const double* x, double* f, double* J, Workspace& w) const {
+    const int n = num_vars_;
+    std::fill(J, J + num_equations() * n, 0.0);
+    for (int e = 0; e < num_equations(); ++e) {
+        const int* first = cone_.data() + cone_begin_[e];
+        const int* last = cone_.data() + cone_begin_[e + 1];
+        if (forward(e, x, w.pv.data()) != Forward::Ok) {
+            f[e] = std::numeric_limits<double>::quiet_NaN();
+            continue;
+        }
+        f[e] = w.pv[roots_[e]];
+        reverse(op_, a_, b_, first, last, w.pv.data(), w.padj.data());
+        for (const int* p = first; p != last; ++p)
+            if (op_[*p] == Op::Var) J[e * n + a_[*p]] = w.padj[*p];
+    }
+}
+
+bool Tape::jacobian(const Box& box, Interval* f, Interval* J, Workspace& w) const {
+    const int n = num_vars_;
+    std::fill(J, J + num_equations() * n, Interval(0.0));
+    bool ok = true;
+    for (int e = 0; e < num_equations(); ++e) {
+        const int* first = cone_.data() + cone_begin_[e];
+        const int* last = cone_.data() + cone_begin_[e + 1];
+        if (forward(e, box, w.v.data()) != Forward::Ok) {
+            f[e] = Interval::entire();
+            ok = false;
+            continue;
+        }
+        f[e] = w.v[roots_[e]];
+        reverse(op_, a_, b_, first, last, w.v.data(), w.adj.data());
+        for (const int* p = first; p != last; ++p) {
+            if (op_[*p] != Op::Var) continue;
+            J[e * n + a_[*p]] = w.adj[*p];
+            ok = ok && bounded(w.adj[*p]);
+        }
+    }
+    return ok;
+}
+
+}  // namespace cdpr::expr

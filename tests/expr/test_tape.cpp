@@ -1,0 +1,136 @@
+// The expression tape: sharing and folding, point/interval evaluation, Jacobians against finite
+// differences, and HC4-revise on systems with known answers.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "cdpr/expr/tape.hpp"
+
+using namespace cdpr::expr;
+using cdpr::interval::Box;
+using cdpr::interval::Interval;
+
+TEST_CASE("sub-expressions are shared and constants folded", "[expr]") {
+    Graph g;
+    const Expr x = variable(g, 0), y = variable(g, 1);
+    const Expr a = sqr(x - y) + 3.0;
+    const Expr b = sqr(x - y) + 3.0;
+    CHECK(a.id() == b.id());
+    CHECK((x + y).id() == (y + x).id());
+    CHECK((x * 1.0).id() == x.id());
+    CHECK((x + 0.0).id() == x.id());
+    CHECK((x - x).id() == constant(g, 0.0).id());
+    CHECK((x * x).id() == sqr(x).id());
+    const Expr c = constant(g, 2.0) * constant(g, 3.0);
+    REQUIRE(g.is_constant(c.id()));
+    CHECK(g.node(c.id()).value.contains(6.0));
+    // 0.1 * 3 is not exact in double: the folded constant is an enclosure, not a rounding.
+    const Expr d = constant(g, 0.1) * 3.0;
+    CHECK(g.node(d.id()).value.lo() < g.node(d.id()).value.hi());
+}
+
+TEST_CASE("the tape keeps only needed nodes and lists each equation's variables", "[expr]") {
+    Graph g;
+    const Expr x = variable(g, 0), y = variable(g, 1), z = variable(g, 2);
+    (void)(sqr(z) * 7.0);  // built but unused
+    Tape t(g, {x * y - 1.0, sqr(x) + sqr(y) - 4.0}, 3);
+    CHECK(t.num_equations() == 2);
+    CHECK(t.variables_of(0) == std::vector<int>{0, 1});
+    CHECK(t.num_nodes() == 10);  // x, y, 1, 4, xy, xy-1, x², y², x²+y², x²+y²-4
+}
+
+TEST_CASE("Jacobians match finite differences at random points", "[expr]") {
+    Graph g;
+    std::vector<Expr> v;
+    for (int i = 0; i < 4; ++i) v.push_back(variable(g, i));
+    const std::vector<Expr> eqs = {
+        sqr(v[0] - 1.5) + sqr(v[1]) * v[2] - 2.0,
+        v[0] * v[1] * v[2] * v[3] - sqrt(sqr(v[3]) + 1.0),
+        (v[0] + 2.0 * v[3]) / (sqr(v[1]) + 1.0) - v[2],
+        -(v[3] * v[3]) + v[0] - v[1] / 3.0,
+    };
+    Tape t(g, eqs, 4);
+    Workspace w;
+    t.prepare(w);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-2.0, 2.0);
+    for (int trial = 0; trial < 1000; ++trial) {
+        double x[4], f[4], J[16];
+        for (double& xi : x) xi = u(rng);
+        t.jacobian(x, f, J, w);
+        for (int e = 0; e < 4; ++e) {
+            CHECK(f[e] == Approx(t.eval(e, x, w)));
+            for (int j = 0; j < 4; ++j) {
+                const double h = 1e-6;
+                double xp[4], xm[4];
+                std::copy(x, x + 4, xp);
+                std::copy(x, x + 4, xm);
+                xp[j] += h;
+                xm[j] -= h;
+                const double fd = (t.eval(e, xp, w) - t.eval(e, xm, w)) / (2 * h);
+                CHECK(J[e * 4 + j] == Approx(fd).margin(1e-6).epsilon(1e-5));
+            }
+        }
+        // The interval Jacobian over a small box around x encloses the point Jacobian.
+        Box b(4);
+        for (int i = 0; i < 4; ++i) b[i] = {x[i] - 0.01, x[i] + 0.01};
+        Interval F[4], JI[16];
+        if (t.jacobian(b, F, JI, w)) {
+            for (int k = 0; k < 16; ++k) CHECK(JI[k].contains(J[k]));
+            for (int e = 0; e < 4; ++e) CHECK(F[e].contains(f[e]));
+        }
+    }
+}
+
+TEST_CASE("HC4-revise contracts to the known answer", "[expr][hc4]") {
+    Graph g;
+    const Expr x = variable(g, 0), y = variable(g, 1);
+    // x^2 = 4 with x in [0, 10] gives x = 2; then x + y = 5 gives y = 3.
+    Tape t(g, {sqr(x) - 4.0, x + y - 5.0, x * y - 100.0}, 2);
+    Workspace w;
+    t.prepare(w);
+    Box b(2);
+    b[0] = {0.0, 10.0};
+    b[1] = {-10.0, 10.0};
+    REQUIRE(t.revise(0, b, w));
+    CHECK(b[0].lo() == Approx(2.0));
+    CHECK(b[0].hi() == Approx(2.0));
+    REQUIRE(t.revise(1, b, w));
+    CHECK(b[1].lo() == Approx(3.0));
+    CHECK(b[1].hi() == Approx(3.0));
+    CHECK(b[0].contains(2.0));
+    CHECK(b[1].contains(3.0));
+    // x*y = 100 cannot hold with x = 2, y = 3.
+    CHECK_FALSE(t.revise(2, b, w));
+}
+
+TEST_CASE("HC4-revise keeps every solution of a circle-line system", "[expr][hc4]") {
+    Graph g;
+    const Expr x = variable(g, 0), y = variable(g, 1);
+    Tape t(g, {sqr(x) + sqr(y) - 1.0, y - 2.0 * x + 0.5}, 2);
+    Workspace w;
+    t.prepare(w);
+    // The two intersections, from the quadratic 5x^2 - 2x - 0.75 = 0.
+    const double r = std::sqrt(4.0 + 15.0);
+    const double xs[2] = {(2.0 + r) / 10.0, (2.0 - r) / 10.0};
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1.5, 1.5);
+    for (int trial = 0; trial < 2000; ++trial) {
+        Box b(2);
+        const double a = u(rng), c = u(rng), d = u(rng), e = u(rng);
+        b[0] = {std::min(a, c), std::max(a, c)};
+        b[1] = {std::min(d, e), std::max(d, e)};
+        Box before = b;
+        bool feasible = true;
+        for (int it = 0; it < 5 && feasible; ++it) feasible = t.revise(0, b, w) && t.revise(1, b, w);
+        for (double sx : xs) {
+            const double sy = 2.0 * sx - 0.5;
+            if (before[0].contains(sx) && before[1].contains(sy)) {
+                REQUIRE(feasible);
+                REQUIRE(b[0].contains(sx));
+                REQUIRE(b[1].contains(sy));
+            }
+        }
+    }
+}
