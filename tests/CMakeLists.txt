@@ -12,5 +12,8 @@ function(cdpr_unit_tests layer)
   catch_discover_tests(test_${layer} TEST_PREFIX "${layer}: ")
 endfunction()
 
-cdpr_unit_tests(interval interval/test_interval.cpp interval/test_projections.cpp)
+cdpr_unit_tests(interval interval/test_interval.cpp interval/test_projections.cpp interval/test_itf1788.cpp)
 cdpr_unit_tests(expr expr/test_tape.cpp)
+
+# Benchmarks: plain executables, not CTest tests.
+add_subdirectory(bench)

@@ -1,0 +1,60 @@
+#pragma once
+// One DGP instance ready to solve: the input moved into the canonical frame, the search domain
+// (Sec. 4.2, with the user's overrides), the System of the chosen formulation, and the way back:
+// solutions are mapped to the input frame and those outside the requested domain dropped.
+#include <array>
+#include <optional>
+#include <string>
+
+#include "cdpr/model/canonical_robot.hpp"
+#include "cdpr/solve/solution.hpp"
+#include "cdpr/solve/system.hpp"
+
+namespace cdpr::model {
+
+inline constexpr int kUnknowns = 12;
+extern const std::array<const char*, kUnknowns> kUnknownNames;  // x1 .. z3, tau1 .. tau3
+
+struct ProblemSpec {
+    Instance instance;
+    std::optional<double> tension_max;  // default 2 |load|
+    // Bounds of any unknown in the input frame (pose) or in N (tensions), by index in kUnknownNames.
+    std::array<std::optional<interval::Interval>, kUnknowns> domain;
+};
+
+// A solution in the input frame.
+struct ReportedSolution {
+    solve::SolutionStatus status;
+    std::array<double, kUnknowns> point;            // polished point
+    std::array<interval::Interval, kUnknowns> enclosure;
+    double width;                                    // largest width of the enclosure
+    double residual;                                 // largest |f| of the R1 equations at the point
+};
+
+class DgpProblem {
+public:
+    // Throws std::invalid_argument on degenerate input or an empty domain.
+    explicit DgpProblem(const ProblemSpec& spec);
+
+    const solve::System& system() const { return system_; }
+    const CanonicalRobot& canonical() const { return robot_; }
+    const CanonicalFrame& frame() const { return frame_; }
+    double tension_max() const { return tension_max_; }
+    // The box searched (canonical frame) and the box requested (input frame).
+    const interval::Box& canonical_domain() const { return system_.domain; }
+    const interval::Box& requested_domain() const { return requested_; }
+
+    // Maps a solution of the canonical system to the input frame; nullopt when it lies outside
+    // the requested domain.
+    std::optional<ReportedSolution> report(const solve::Solution& s) const;
+
+private:
+    ProblemSpec spec_;
+    CanonicalFrame frame_;
+    CanonicalRobot robot_;
+    double tension_max_;
+    interval::Box requested_;
+    solve::System system_;
+};
+
+}  // namespace cdpr::model

@@ -1,0 +1,18 @@
+#pragma once
+// Formulation R1 (paper Sec. 3.3): the rigid-body constraints (5), the cable-length constraints
+// (6) and the six equilibrium equations (10a)-(10f), written for any base points in the
+// canonical frame; unknowns x1, y1, z1, x2, y2, z2, x3, y3, z3, tau1, tau2, tau3.
+#include "cdpr/model/canonical_robot.hpp"
+#include "cdpr/solve/system.hpp"
+
+namespace cdpr::model {
+
+inline constexpr int kR1Unknowns = 12;
+
+// Builds the 12 equations in the order (5a-c), (6a-c), (10a-f) into a System over `domain`.
+solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain);
+
+// The 12 R1 residuals at a canonical-frame point (x1..z3, tau1..tau3), in double.
+std::array<double, 12> r1_residuals(const CanonicalRobot& robot, const double* y);
+
+}  // namespace cdpr::model

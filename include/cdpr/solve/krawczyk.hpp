@@ -1,0 +1,41 @@
+#pragma once
+// Interval Newton in Krawczyk's form, with the midpoint-inverse preconditioner C = mid(J(X))^-1:
+//   K(X) = m - C f(m) + (I - C J(X)) (X - m),   m = mid(X).
+// Every zero of f in X lies in K(X), so X can be replaced by X ∩ K(X); and K(X) ⊂ int X proves
+// that X holds exactly one zero (the uniqueness certificate). Before the Krawczyk operator the
+// step also applies the mean-value form f(X) ⊂ f(m) + J(X)(X - m) as a cheap exclusion test.
+// Needs a square system. All buffers are members: one Krawczyk per thread, no allocation.
+#include <array>
+
+#include "cdpr/expr/tape.hpp"
+#include "cdpr/interval/box.hpp"
+
+namespace cdpr::solve {
+
+class Krawczyk {
+public:
+    explicit Krawczyk(const expr::Tape& tape);
+
+    enum class Outcome { NoSolution, Unique, Unknown };
+    // X <- X ∩ K(X). Unique: the (new) box holds exactly one zero.
+    Outcome step(interval::Box& box, expr::Workspace& w);
+    // The test alone on a given box (for inflation): K(box) ⊂ int(box).
+    bool proves_unique(const interval::Box& box, expr::Workspace& w);
+    // J(X) of the last step, row-major, and whether it was bounded.
+    const interval::Interval* last_jacobian() const { return J_.data(); }
+    bool last_jacobian_valid() const { return jacobian_valid_; }
+
+private:
+    // Computes K(box) into K_; false when J is unbounded or mid(J) is singular.
+    bool krawczyk_image(const interval::Box& box, expr::Workspace& w, bool& excluded);
+
+    const expr::Tape* tape_;
+    int n_;
+    std::array<interval::Interval, interval::kMaxDim * interval::kMaxDim> J_{};
+    std::array<interval::Interval, interval::kMaxDim> fX_{}, fm_{}, K_{};
+    std::array<double, interval::kMaxDim * interval::kMaxDim> C_{};
+    std::array<double, interval::kMaxDim> m_{};
+    bool jacobian_valid_ = false;
+};
+
+}  // namespace cdpr::solve

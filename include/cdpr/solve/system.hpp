@@ -1,0 +1,27 @@
+#pragma once
+// A square system of equations f(x) = 0 to solve over a domain: the equations on a tape, the
+// names of the unknowns, the box to search, which equations the contractors use, and an
+// optional problem-specific box filter (e.g. a tension test). The search knows nothing more.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cdpr/expr/tape.hpp"
+#include "cdpr/interval/box.hpp"
+
+namespace cdpr::solve {
+
+struct System {
+    expr::Tape tape;
+    std::vector<std::string> names;       // one per unknown
+    interval::Box domain;                 // the box searched
+    std::vector<int> hc4_equations;       // equations HC4 (2B) revises; empty = all
+    std::vector<int> shaving_equations;   // equations 3B shaving propagates with; empty = all
+    // Extra filter run with the contractors: narrows the box, false when it holds no solution.
+    // Must keep every solution (sound). Called once per contraction round, so no per-node cost.
+    std::function<bool(interval::Box&)> box_filter;
+
+    int num_vars() const { return tape.num_vars(); }
+};
+
+}  // namespace cdpr::solve

@@ -1,0 +1,92 @@
+#include "cdpr/model/dgp_problem.hpp"
+
+#include <stdexcept>
+
+#include "cdpr/model/formulation_r1.hpp"
+
+namespace cdpr::model {
+
+using interval::Box;
+using interval::Interval;
+
+const std::array<const char*, kUnknowns> kUnknownNames = {"x1", "y1", "z1", "x2", "y2", "z2",
+                                                          "x3", "y3", "z3", "tau1", "tau2", "tau3"};
+
+namespace {
+
+const Instance& validated(const Instance& in) {
+    validate(in);
+    return in;
+}
+
+// The axis-aligned box of the sphere of radius rho around a (Sec. 4.2).
+std::array<Interval, 3> sphere_box(const Vec3& a, double rho) {
+    std::array<Interval, 3> b;
+    for (int k = 0; k < 3; ++k) b[k] = {interval::down(a(k) - rho), interval::up(a(k) + rho)};
+    return b;
+}
+
+}  // namespace
+
+DgpProblem::DgpProblem(const ProblemSpec& spec)
+    : spec_(spec), frame_(validated(spec.instance).robot), robot_(CanonicalRobot::from(spec.instance, frame_)) {
+    const Instance& in = spec.instance;
+    tension_max_ = spec.tension_max.value_or(2.0 * in.robot.load.norm());
+    if (!(tension_max_ > 0.0) || !std::isfinite(tension_max_))
+        throw std::invalid_argument("search.tension_max must be a finite number > 0");
+
+    requested_ = Box(kUnknowns);
+    Box canonical(kUnknowns);
+    for (int i = 0; i < 3; ++i) {
+        std::array<Interval, 3> asked = sphere_box(in.robot.base[i], in.lengths[i]);
+        for (int k = 0; k < 3; ++k)
+            if (spec.domain[3 * i + k]) asked[k] = *spec.domain[3 * i + k];
+        const std::array<Interval, 3> around = frame_.box_to_canonical(asked);
+        const std::array<Interval, 3> sphere = sphere_box(robot_.a[i], in.lengths[i]);
+        for (int k = 0; k < 3; ++k) {
+            requested_[3 * i + k] = asked[k];
+            canonical[3 * i + k] = interval::intersect(sphere[k], around[k]);
+        }
+    }
+    for (int i = 9; i < 12; ++i) {
+        requested_[i] = spec.domain[i].value_or(Interval(0.0, tension_max_));
+        canonical[i] = requested_[i];
+    }
+    for (int i = 0; i < kUnknowns; ++i)
+        if (requested_[i].is_empty() || canonical[i].is_empty())
+            throw std::invalid_argument(std::string("search.domain.") + kUnknownNames[i] +
+                                        ": the bounds leave nothing to search (lower > upper, or outside the reach of the cable)");
+    system_ = build_r1(robot_, canonical);
+}
+
+std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) const {
+    ReportedSolution r;
+    r.status = s.status;
+    for (int i = 0; i < 3; ++i) {
+        const Vec3 p = frame_.to_input(Vec3(s.point[3 * i], s.point[3 * i + 1], s.point[3 * i + 2]));
+        const auto e = frame_.box_to_input({s.enclosure[3 * i], s.enclosure[3 * i + 1], s.enclosure[3 * i + 2]});
+        for (int k = 0; k < 3; ++k) {
+            r.point[3 * i + k] = p(k);
+            r.enclosure[3 * i + k] = e[k];
+        }
+    }
+    for (int i = 9; i < 12; ++i) {
+        r.point[i] = s.point[i];
+        r.enclosure[i] = s.enclosure[i];
+    }
+    r.width = 0.0;
+    for (const Interval& e : r.enclosure) r.width = std::max(r.width, e.width());
+    const auto f = r1_residuals(robot_, s.point.data());
+    r.residual = 0.0;
+    for (double v : f) r.residual = std::max(r.residual, std::fabs(v));
+
+    for (int i = 0; i < kUnknowns; ++i) {
+        const bool inside = s.status == solve::SolutionStatus::Certified
+                                ? requested_[i].contains(r.point[i])
+                                : !interval::intersect(requested_[i], r.enclosure[i]).is_empty();
+        if (!inside) return std::nullopt;
+    }
+    return r;
+}
+
+}  // namespace cdpr::model

@@ -1,0 +1,82 @@
+#include "cdpr/model/formulation_r1.hpp"
+
+
+namespace cdpr::model {
+
+using expr::Expr;
+using interval::Interval;
+
+namespace {
+
+inline double sqr(double v) { return v * v; }
+
+// Equations of R1 for a numeric type T (expr::Expr or double), so the tape and the double
+// residuals come from one formula.
+template <class T, class Lift>
+std::array<T, 12> r1_equations(const CanonicalRobot& r, const T* y, Lift lift) {
+    const T x[3][3] = {{y[0], y[1], y[2]}, {y[3], y[4], y[5]}, {y[6], y[7], y[8]}};
+    const T* tau = y + 9;
+    auto dist2 = [&](int i, int j) {
+        return sqr(x[i][0] - x[j][0]) + sqr(x[i][1] - x[j][1]) + sqr(x[i][2] - x[j][2]);
+    };
+    std::array<T, 12> f;
+    // (5): rigid platform, |b_i - b_j|^2 = |b_i' - b_j'|^2.
+    f[0] = dist2(1, 0) - lift(r.d2.squaredNorm());
+    f[1] = dist2(2, 0) - lift(r.d3.squaredNorm());
+    f[2] = dist2(2, 1) - lift((r.d3 - r.d2).squaredNorm());
+    // (6): cable lengths, |b_i - a_i|^2 = rho_i^2.
+    for (int i = 0; i < 3; ++i)
+        f[3 + i] = sqr(x[i][0] - lift(r.a[i](0))) + sqr(x[i][1] - lift(r.a[i](1))) +
+                   sqr(x[i][2] - lift(r.a[i](2))) - lift(r.rho[i] * r.rho[i]);
+    // (10): sum_i (tau_i / rho_i) [b_i - a_i; a_i x b_i] = Q [e_z; g x e_z], g x e_z = (g_y, -g_x, 0).
+    T t[3];
+    for (int i = 0; i < 3; ++i) t[i] = tau[i] * lift(1.0 / r.rho[i]);
+    // g = b1 + alpha u + beta v + gamma (u x v), u = b2 - b1, v = b3 - b1 (Eq. 7); only g_x, g_y enter.
+    T u[3], v[3];
+    for (int k = 0; k < 3; ++k) {
+        u[k] = x[1][k] - x[0][k];
+        v[k] = x[2][k] - x[0][k];
+    }
+    const T gx = x[0][0] + lift(r.alpha) * u[0] + lift(r.beta) * v[0] + lift(r.gamma) * (u[1] * v[2] - u[2] * v[1]);
+    const T gy = x[0][1] + lift(r.alpha) * u[1] + lift(r.beta) * v[1] + lift(r.gamma) * (u[2] * v[0] - u[0] * v[2]);
+    const double Q = r.load;
+    for (int k = 0; k < 3; ++k) {
+        T s = (x[0][k] - lift(r.a[0](k))) * t[0];
+        for (int i = 1; i < 3; ++i) s = s + (x[i][k] - lift(r.a[i](k))) * t[i];
+        f[6 + k] = k == 2 ? s - lift(Q) : s;
+    }
+    // Moments about the canonical origin A1: (a_i x b_i) for each cable.
+    auto moment = [&](int i, int k) {
+        const Vec3& a = r.a[i];
+        const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+        return lift(a(k1)) * x[i][k2] - lift(a(k2)) * x[i][k1];
+    };
+    for (int k = 0; k < 3; ++k) {
+        T s = moment(0, k) * t[0];
+        for (int i = 1; i < 3; ++i) s = s + moment(i, k) * t[i];
+        if (k == 0) s = s - lift(Q) * gy;
+        if (k == 1) s = s + lift(Q) * gx;
+        f[9 + k] = s;
+    }
+    return f;
+}
+
+}  // namespace
+
+solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain) {
+    expr::Graph graph;  // the tape copies what it needs
+    Expr y[12];
+    for (int i = 0; i < 12; ++i) y[i] = expr::variable(graph, i);
+    const auto f = r1_equations<Expr>(robot, y, [&](double c) { return expr::constant(graph, c); });
+    solve::System s;
+    s.tape = expr::Tape(graph, std::vector<Expr>(f.begin(), f.end()), 12);
+    s.names = {"x1", "y1", "z1", "x2", "y2", "z2", "x3", "y3", "z3", "tau1", "tau2", "tau3"};
+    s.domain = domain;
+    return s;
+}
+
+std::array<double, 12> r1_residuals(const CanonicalRobot& robot, const double* y) {
+    return r1_equations<double>(robot, y, [](double c) { return c; });
+}
+
+}  // namespace cdpr::model

@@ -1,0 +1,36 @@
+#include "cdpr/solve/bisector.hpp"
+
+#include <cstring>
+
+namespace cdpr::solve {
+
+std::size_t choose_bisection_variable(Bisector rule, const interval::Box& box,
+                                      const interval::Interval* J, int m) {
+    if (rule == Bisector::LargestFirst || J == nullptr) return box.widest();
+    const std::size_t n = box.size();
+    std::size_t best = box.widest();
+    double best_smear = -1.0;
+    for (std::size_t j = 0; j < n; ++j) {
+        const double w = box[j].width();
+        if (w <= 0.0) continue;
+        double s = 0.0;
+        for (int e = 0; e < m; ++e) s += J[e * n + j].mag();
+        s *= w;
+        if (s > best_smear) {
+            best_smear = s;
+            best = j;
+        }
+    }
+    return best;
+}
+
+const char* to_string(Bisector b) { return b == Bisector::Smear ? "smear" : "largest_first"; }
+
+bool parse_bisector(const std::string& s, Bisector& out) {
+    if (s == "largest_first") out = Bisector::LargestFirst;
+    else if (s == "smear") out = Bisector::Smear;
+    else return false;
+    return true;
+}
+
+}  // namespace cdpr::solve

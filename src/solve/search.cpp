@@ -1,0 +1,154 @@
+#include "cdpr/solve/search.hpp"
+
+#include <algorithm>
+
+#include "cdpr/solve/bisector.hpp"
+#include "cdpr/solve/newton_polish.hpp"
+
+namespace cdpr::solve {
+
+using interval::Box;
+using interval::Interval;
+
+Search::Search(const System& system, const SearchOptions& options)
+    : system_(&system),
+      options_(options),
+      hc4_(system.tape, system.hc4_equations, options.hc4_ratio),
+      shaving_hc4_(system.tape, system.shaving_equations, options.hc4_ratio),
+      shaving_(shaving_hc4_, options.shaving_delta),
+      newton_(system.tape) {
+    system.tape.prepare(w_);
+    for (int i = 0; i < system.num_vars(); ++i) {
+        const double w = system.domain[i].width();
+        inverse_domain_width_[i] = w > 0.0 ? 1.0 / w : 1.0;
+    }
+}
+
+// The box's size relative to the domain (sum of relative widths), to judge contraction.
+double Search::size_of(const Box& box) const {
+    double s = 0.0;
+    for (std::size_t i = 0; i < box.size(); ++i) s += box[i].width() * inverse_domain_width_[i];
+    return s;
+}
+
+// The loose outer fixpoint: filter, HC4, Newton, repeated while the box shrinks below
+// fixpoint_ratio of its size. False when the box holds no solution.
+bool Search::contract(Box& box, SearchStats& stats, bool& unique) {
+    unique = false;
+    for (int round = 0; round < 20; ++round) {
+        const double before = size_of(box);
+        if (system_->box_filter) {
+            ++stats.contractions;
+            if (!system_->box_filter(box)) return false;
+        }
+        int hc4_rounds = 0;
+        const bool feasible = hc4_.contract(box, w_, hc4_rounds);
+        stats.contractions += hc4_rounds;
+        if (!feasible) return false;
+        for (int it = 0; it < options_.newton_iterations; ++it) {
+            const double s = size_of(box);
+            ++stats.newton_steps;
+            ++stats.contractions;
+            const Krawczyk::Outcome o = newton_.step(box, w_);
+            if (o == Krawczyk::Outcome::NoSolution) return false;
+            if (o == Krawczyk::Outcome::Unique) {
+                unique = true;
+                return true;
+            }
+            if (size_of(box) > 0.9 * s) break;  // Newton stalls on this box
+        }
+        if (size_of(box) > options_.fixpoint_ratio * before) break;
+    }
+    return true;
+}
+
+// The box is proved to hold one solution: tighten it, polish the point, and inflate a larger
+// box around it in which it is still the only one.
+Solution Search::certify(const Box& box, SearchStats& stats) {
+    Solution s;
+    s.status = SolutionStatus::Certified;
+    Box e = box;
+    for (int it = 0; it < 30; ++it) {  // K(X) ⊂ X stays unique; iterate to a tight enclosure
+        const double w = e.max_width();
+        Box next = e;
+        ++stats.newton_steps;
+        if (newton_.step(next, w_) == Krawczyk::Outcome::NoSolution) break;  // cannot happen: keep e
+        e = next;
+        if (!(e.max_width() < 0.5 * w)) break;
+    }
+    s.enclosure = e;
+    s.point.resize(e.size());
+    e.midpoint(s.point);
+    s.residual = newton_polish(system_->tape, e, s.point, w_);
+
+    // Inflation: grow a box around the point while Krawczyk still proves uniqueness in it.
+    Box unique = box;
+    double r = std::max(4.0 * e.max_width(), 1e-9);
+    for (int it = 0; it < 12; ++it, r *= 4.0) {
+        Box trial(e.size());
+        for (std::size_t i = 0; i < e.size(); ++i)
+            trial[i] = interval::hull(Interval(s.point[i] - r, s.point[i] + r), e[i]);
+        if (!newton_.proves_unique(trial, w_)) break;
+        unique = interval::hull(unique, trial);
+        if (unique.max_width() > 0.1) break;  // large enough to catch the neighbouring boxes
+    }
+    s.unique_region = unique;
+    return s;
+}
+
+Search::Fate Search::process(Box& box, SolutionSet& found, SearchStats& stats) {
+    ++stats.boxes;
+    if (found.covers(box)) return Fate::Discarded;
+    bool unique = false;
+    if (!contract(box, stats, unique)) {
+        ++stats.discarded;
+        return Fate::Discarded;
+    }
+    if (unique) {
+        ++stats.certified;
+        found.add(certify(box, stats));
+        return Fate::Solved;
+    }
+    if (box.max_width() < options_.epsilon) {
+        ++stats.uncertain;
+        Solution s;
+        s.status = SolutionStatus::Uncertain;
+        s.enclosure = s.unique_region = box;
+        s.point.resize(box.size());
+        box.midpoint(s.point);
+        s.residual = max_residual(system_->tape, s.point, w_);
+        found.add(s);
+        return Fate::Solved;
+    }
+    if (options_.shaving) {
+        if (!shaving_.contract(box, w_, stats.contractions)) {
+            ++stats.discarded;
+            return Fate::Discarded;
+        }
+        if (box.max_width() < options_.epsilon) return process(box, found, stats);
+    }
+    return Fate::Split;
+}
+
+SearchResult Search::run(const Box& start, std::uint64_t bisection_budget) {
+    SearchResult result;
+    SolutionSet found;
+    std::vector<Box> stack{start};
+    const int m = system_->tape.num_equations();
+    while (!stack.empty() && result.stats.bisections < bisection_budget) {
+        Box box = stack.back();
+        stack.pop_back();
+        if (process(box, found, result.stats) != Fate::Split) continue;
+        const Interval* J = newton_.last_jacobian_valid() ? newton_.last_jacobian() : nullptr;
+        const std::size_t k = choose_bisection_variable(options_.bisector, box, J, m);
+        auto [lower, upper] = box.bisect(k);
+        ++result.stats.bisections;
+        stack.push_back(upper);
+        stack.push_back(lower);  // depth first, lower half next
+    }
+    result.residual = std::move(stack);
+    result.solutions = found.sorted();
+    return result;
+}
+
+}  // namespace cdpr::solve

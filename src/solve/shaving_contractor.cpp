@@ -1,0 +1,42 @@
+#include "cdpr/solve/shaving_contractor.hpp"
+
+namespace cdpr::solve {
+
+using interval::Box;
+using interval::Interval;
+
+bool ShavingContractor::slice_is_empty(const Box& box, std::size_t var, const Interval& slice,
+                                       expr::Workspace& w, std::uint64_t& calls) const {
+    Box b = box;
+    b[var] = slice;
+    int rounds = 0;
+    ++calls;
+    return !hc4_->contract(b, w, rounds);
+}
+
+bool ShavingContractor::contract(Box& box, expr::Workspace& w, std::uint64_t& calls) const {
+    for (std::size_t var = 0; var < box.size(); ++var) {
+        // Left end: cut [lo, lo + width) while it is empty, doubling the width after each cut.
+        for (double width = delta_; box[var].width() > 0.0; width *= 2.0) {
+            const Interval x = box[var];
+            const double cut = x.lo() + width;
+            if (cut >= x.hi()) {  // the slice is the whole rest of the variable
+                if (slice_is_empty(box, var, x, w, calls)) return false;
+                break;
+            }
+            if (!slice_is_empty(box, var, {x.lo(), cut}, w, calls)) break;
+            box[var] = {cut, x.hi()};
+        }
+        // Right end, the same mirrored.
+        for (double width = delta_; box[var].width() > 0.0; width *= 2.0) {
+            const Interval x = box[var];
+            const double cut = x.hi() - width;
+            if (cut <= x.lo()) break;  // the left pass proved the rest non-empty
+            if (!slice_is_empty(box, var, {cut, x.hi()}, w, calls)) break;
+            box[var] = {x.lo(), cut};
+        }
+    }
+    return true;
+}
+
+}  // namespace cdpr::solve

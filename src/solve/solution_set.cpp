@@ -1,0 +1,64 @@
+#include "cdpr/solve/solution_set.hpp"
+
+#include <algorithm>
+
+namespace cdpr::solve {
+
+using interval::Box;
+
+namespace {
+bool same_certified(const Solution& a, const Solution& b) {
+    return a.enclosure.subset_of(b.unique_region) || b.enclosure.subset_of(a.unique_region);
+}
+Box hull_of(const Box& a, const Box& b) { return interval::hull(a, b); }
+}  // namespace
+
+void SolutionSet::add(const Solution& s) {
+    if (s.status == SolutionStatus::Certified) {
+        for (Solution& t : certified_) {
+            if (!same_certified(s, t)) continue;
+            if (s.enclosure.max_width() < t.enclosure.max_width()) {
+                const Box wider = t.unique_region.max_width() > s.unique_region.max_width() ? t.unique_region : s.unique_region;
+                t = s;
+                t.unique_region = wider;
+            }
+            return;
+        }
+        std::erase_if(uncertain_, [&](const Solution& u) { return u.enclosure.subset_of(s.unique_region); });
+        certified_.push_back(s);
+        return;
+    }
+    if (covers(s.enclosure)) return;
+    Solution merged = s;
+    for (bool again = true; again;) {
+        again = false;
+        for (auto it = uncertain_.begin(); it != uncertain_.end(); ++it) {
+            if (!it->enclosure.intersects(merged.enclosure)) continue;
+            merged.enclosure = hull_of(merged.enclosure, it->enclosure);
+            merged.residual = std::max(merged.residual, it->residual);
+            uncertain_.erase(it);
+            again = true;
+            break;
+        }
+    }
+    merged.unique_region = merged.enclosure;
+    merged.point.resize(merged.enclosure.size());
+    merged.enclosure.midpoint(merged.point);
+    uncertain_.push_back(merged);
+}
+
+bool SolutionSet::covers(const Box& box) const {
+    return std::any_of(certified_.begin(), certified_.end(),
+                       [&](const Solution& c) { return box.subset_of(c.unique_region); });
+}
+
+std::vector<Solution> SolutionSet::sorted() const {
+    std::vector<Solution> all = certified_;
+    all.insert(all.end(), uncertain_.begin(), uncertain_.end());
+    std::sort(all.begin(), all.end(), [](const Solution& a, const Solution& b) { return a.point < b.point; });
+    return all;
+}
+
+const char* to_string(SolutionStatus s) { return s == SolutionStatus::Certified ? "certified" : "uncertain"; }
+
+}  // namespace cdpr::solve
