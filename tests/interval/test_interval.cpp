@@ -109,6 +109,13 @@ TEST_CASE("edge cases: degenerate, zero-straddling, partly negative", "[interval
     const Interval big = Interval(1e308) + Interval(1e308);
     CHECK(big.lo() == DBL_MAX);
     CHECK(big.hi() == std::numeric_limits<double>::infinity());
+    // An overflowed bound times an interval holding 0: 0 * inf counts as 0, so 1e300 stays in.
+    const Interval huge = Interval(1.0, 1e200) * Interval(1.0, 1e200);
+    const Interval scaled = huge * Interval(0.0, 1.0);
+    CHECK(scaled.contains(1e300));
+    CHECK(scaled.contains(0.0));
+    CHECK(intersect(Interval(0, 1), Interval(2, 3)).is_empty());
+    CHECK((intersect(Interval(0, 1), Interval(2, 3)) + Interval(1.0)).is_empty());
 }
 
 TEST_CASE("extended division encloses every quotient, in at most two pieces", "[interval]") {

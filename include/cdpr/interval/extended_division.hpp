@@ -1,6 +1,7 @@
 #pragma once
-// Extended division a / b for b containing 0: the set {x / y : x in a, y in b, y != 0} is the
-// union of at most two (possibly unbounded) intervals. Interval Newton and the HC4 projection
+// Extended division a / b for b containing 0: an enclosure of {x : x * y in a for some y in b},
+// the union of at most two (possibly unbounded) intervals (the whole line when a and b both hold
+// 0, empty when b = [0, 0] and a does not hold 0). Interval Newton and the HC4 projection
 // of products use it and intersect the pieces with the current domain at once, so unbounded
 // bounds never leave this file's callers.
 #include "cdpr/interval/interval.hpp"

@@ -1,9 +1,10 @@
 #pragma once
 // A closed real interval [lo, hi] with sound outward rounding (see rounding.hpp for the rule
-// and why it was chosen). Bounds are finite for every interval the solver builds; the empty
-// interval is [+inf, -inf]. Operations on bounded operands give bounded, enclosing results;
-// division by an interval that contains 0 gives the whole line here (see extended_division.hpp
-// for the two-piece result Newton-type contractors use).
+// and why it was chosen). The empty interval is [+inf, -inf]; operations take non-empty
+// operands (the solver tests emptiness after every intersection). A bound may become infinite
+// only by overflow; products then follow 0 * inf = 0. Division by an interval that contains 0
+// gives the whole line here (see extended_division.hpp for the two-piece result Newton-type
+// contractors use).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -51,7 +52,8 @@ private:
 };
 
 inline Interval intersect(const Interval& a, const Interval& b) {
-    return {std::max(a.lo(), b.lo()), std::min(a.hi(), b.hi())};
+    const double lo = std::max(a.lo(), b.lo()), hi = std::min(a.hi(), b.hi());
+    return lo <= hi ? Interval(lo, hi) : Interval::empty();  // one canonical empty interval
 }
 inline Interval hull(const Interval& a, const Interval& b) {
     if (a.is_empty()) return b;
@@ -67,10 +69,18 @@ inline Interval operator+(const Interval& a, const Interval& b) {
 inline Interval operator-(const Interval& a, const Interval& b) {
     return {down(a.lo() - b.hi()), up(a.hi() - b.lo())};
 }
+namespace detail {
+// 0 * inf is 0 in interval arithmetic (a bound can be infinite after an overflow).
+inline double times(double x, double y) {
+    const double p = x * y;
+    return p == p ? p : 0.0;
+}
+}  // namespace detail
+
 inline Interval operator*(const Interval& a, const Interval& b) {
     // RN is monotone, so min/max of the rounded products are the rounded min/max.
-    const double p1 = a.lo() * b.lo(), p2 = a.lo() * b.hi();
-    const double p3 = a.hi() * b.lo(), p4 = a.hi() * b.hi();
+    const double p1 = detail::times(a.lo(), b.lo()), p2 = detail::times(a.lo(), b.hi());
+    const double p3 = detail::times(a.hi(), b.lo()), p4 = detail::times(a.hi(), b.hi());
     return {down(std::min(std::min(p1, p2), std::min(p3, p4))),
             up(std::max(std::max(p1, p2), std::max(p3, p4)))};
 }
