@@ -1,6 +1,7 @@
 #include "cdpr/solve/krawczyk.hpp"
 
 #include <Eigen/Dense>
+#include <cfloat>
 #include <stdexcept>
 
 namespace cdpr::solve {
@@ -49,15 +50,56 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
         }
     }
 
-    for (int i = 0; i < n; ++i) {
-        Interval cf(0.0);
-        for (int k = 0; k < n; ++k) cf += C(i, k) * fm_[k];
-        Interval acc = Interval(m_[i]) - cf;
+    // I - C J(X) and C f(m) in midpoint-radius form with floating-point matrix products and a
+    // rigorous bound on their rounding errors (Rump's method), which is several times cheaper
+    // than n^3 interval operations. For a dot product of length n in round-to-nearest (any
+    // order, with or without FMA), |fl(a.b) - a.b| <= g_n |a|.|b| with g_n = n u / (1 - n u),
+    // u = 2^-53, plus at most n 2^-1022 from underflow (flush-to-zero included). Below, g = (n + 4) 2^-52 >= 2 g_n covers
+    // g_n, the rounding of the bound's own few operations (all on non-negative numbers, so a
+    // relative factor (1 + g) covers them), and 2^-52 |mid| the rounding of mid = RN(I - P).
+    // The bound B on |C| |Jm| is itself computed in floating point, hence its factor (1 + g).
+    double Jm[kMaxDim][kMaxDim], Jr[kMaxDim][kMaxDim], Ca[kMaxDim][kMaxDim];
+    double col_max[kMaxDim] = {}, row_sum[kMaxDim] = {};  // max_k |Jm_kj|, sum_k |C_ik|
+    for (int k = 0; k < n; ++k)
         for (int j = 0; j < n; ++j) {
-            Interval cj(i == j ? 1.0 : 0.0);  // (I - C J)_ij
-            for (int k = 0; k < n; ++k) cj -= C(i, k) * J_[k * n + j];
-            acc += cj * d[j];
+            const Interval& v = J_[k * n + j];
+            Jm[j][k] = v.mid();  // stored transposed: the dot products below run over k
+            Jr[j][k] = interval::up(std::max(v.hi() - Jm[j][k], Jm[j][k] - v.lo()));
+            col_max[j] = std::max(col_max[j], std::fabs(Jm[j][k]));
         }
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < n; ++k) {
+            Ca[i][k] = std::fabs(C(i, k));
+            row_sum[i] += Ca[i][k];
+        }
+    const double g = (n + 4) * 0x1p-52, tiny = (2 * n + 4) * DBL_MIN;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            // P = (C Jm)_ij, A = (|C| Jr)_ij; |C| |Jm| <= row_sum_i col_max_j bounds the rounding
+            // term (it is scaled by g ~ 2^-48, so its looseness does not matter).
+            double P = 0.0, A = 0.0;
+            for (int k = 0; k < n; ++k) {
+                P += C(i, k) * Jm[j][k];
+                A += Ca[i][k] * Jr[j][k];
+            }
+            const double B = row_sum[i] * col_max[j];
+            const double mid = (i == j ? 1.0 : 0.0) - P;
+            const double rad = (A + g * (1.0 + g) * B) * (1.0 + g) + 0x1p-52 * std::fabs(mid) + tiny;
+            M_[i * n + j] = Interval(interval::down(mid - rad), interval::up(mid + rad));
+        }
+    for (int i = 0; i < n; ++i) {
+        double cf = 0.0, cfa = 0.0, cfr = 0.0;  // C mid(f(m)), |C| |mid f(m)|, |C| rad f(m)
+        for (int k = 0; k < n; ++k) {
+            const double fmid = fm_[k].mid();
+            const double frad = interval::up(std::max(fm_[k].hi() - fmid, fmid - fm_[k].lo()));
+            cf += C(i, k) * fmid;
+            cfa += Ca[i][k] * std::fabs(fmid);
+            cfr += Ca[i][k] * frad;
+        }
+        const double rad = (cfr + g * cfa) * (1.0 + g) + tiny;
+        // K_i = m_i - (C f(m))_i + sum_j M_ij d_j
+        Interval acc = Interval(m_[i]) - Interval(interval::down(cf - rad), interval::up(cf + rad));
+        for (int j = 0; j < n; ++j) acc += M_[i * n + j] * d[j];
         K_[i] = acc;
     }
     return true;

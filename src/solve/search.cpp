@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "cdpr/interval/flush_to_zero.hpp"
 #include "cdpr/solve/bisector.hpp"
 #include "cdpr/solve/newton_polish.hpp"
 
@@ -131,6 +132,7 @@ Search::Fate Search::process(Box& box, SolutionSet& found, SearchStats& stats) {
 }
 
 SearchResult Search::run(const Box& start, std::uint64_t bisection_budget) {
+    const interval::ScopedFlushToZero ftz;  // subnormals are slow; see flush_to_zero.hpp
     SearchResult result;
     SolutionSet found;
     std::vector<Box> stack{start};

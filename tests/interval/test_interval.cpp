@@ -6,6 +6,7 @@
 #include <random>
 
 #include "cdpr/interval/extended_division.hpp"
+#include "cdpr/interval/flush_to_zero.hpp"
 #include "cdpr/interval/interval.hpp"
 
 using cdpr::interval::Interval;
@@ -140,4 +141,28 @@ TEST_CASE("extended division encloses every quotient, in at most two pieces", "[
     CHECK(q.first.hi() >= -1.0);
     CHECK(q.second.lo() <= 0.25);
     CHECK(q.second.lo() > 0.24);
+}
+
+TEST_CASE("every operation still encloses under flush-to-zero, near the underflow range", "[interval][ftz]") {
+    // The search runs with FTZ on; results below 2^-1022 flush to 0 and the widening must cover it.
+    const cdpr::interval::ScopedFlushToZero ftz;
+    std::mt19937_64 rng(99);
+    std::uniform_real_distribution<double> mant(-1.0, 1.0);
+    std::uniform_int_distribution<int> expo(-1080, -960);
+    auto tiny = [&] { return std::ldexp(mant(rng), expo(rng) / 2 - 480); };  // around 2^-1000 .. 2^-1020
+    auto unit = [&] { return std::ldexp(mant(rng), std::uniform_int_distribution<int>(-60, 0)(rng)); };
+    int failures = 0;
+    for (int i = 0; i < kCases; ++i) {
+        const double a = tiny(), b = i % 2 ? tiny() : unit();
+        const Interval x(std::min(a, a + std::fabs(a) / 3), std::max(a, a + std::fabs(a) / 3));
+        const Interval y(b);
+        const LD px = (LD)x.lo(), py = (LD)y.lo();
+        if (!encloses(x * y, px * py)) ++failures;
+        if (!encloses(x + y, px + py)) ++failures;
+        if (!encloses(x - y, px - py)) ++failures;
+        if (!encloses(sqr(x), px * px)) ++failures;
+        if (!y.contains_zero() && !encloses(x / y, px / py)) ++failures;
+        if (!encloses(Interval(0.0) + Interval(0.0), 0.0L)) ++failures;
+    }
+    REQUIRE(failures == 0);
 }

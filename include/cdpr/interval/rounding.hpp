@@ -17,6 +17,11 @@
 // so e >= 4u|r| + 2^-1023. Then d = RN(r - e) <= r - e + u|r - e| <= r - 4u|r| - 2^-1023 + u|r|(1+4u)
 // + 2^-1075 < r - u|r| - 2^-1075 <= x. The same argument mirrored gives RN(r + e) >= x. Widening
 // therefore never needs to know the operation, and costs one multiply-add and one subtract.
+// Under flush-to-zero (flush_to_zero.hpp, which the search turns on for speed) a result below
+// 2^-1022 in magnitude becomes +-0: then |x| <= 2^-1022, e = 2^-1022 and down(0) = -2^-1022 <= x.
+// For a normal r, |r|*2^-51 may flush to 0 only when |r| < 2^-971, where 2^-1022 >= 4u|r| still
+// holds, so the bound above is unchanged; and RN(r - e) can flush to 0 only when r > 0 is within
+// 2^-1022 of e, where x >= r(1 - u) > 0 anyway.
 // Requirements: IEEE double, round-to-nearest mode (the default), no -ffast-math, and no
 // contraction into FMA across these lines (the project compiles with -ffp-contract=off).
 // Overflow: if r = +inf, r - e is NaN; the comparison below maps it to DBL_MAX, which is a

@@ -31,9 +31,8 @@ private:
 
     const expr::Tape* tape_;
     int n_;
-    std::array<interval::Interval, interval::kMaxDim * interval::kMaxDim> J_{};
+    std::array<interval::Interval, interval::kMaxDim * interval::kMaxDim> J_{}, M_{};
     std::array<interval::Interval, interval::kMaxDim> fX_{}, fm_{}, K_{};
-    std::array<double, interval::kMaxDim * interval::kMaxDim> C_{};
     std::array<double, interval::kMaxDim> m_{};
     bool jacobian_valid_ = false;
 };
