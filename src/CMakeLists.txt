@@ -7,11 +7,13 @@ add_library(cdpr_core
   model/dgp_problem.cpp
   model/formulation_r1.cpp
   model/robot.cpp
+  model/tension_filter.cpp
   solve/bisector.cpp
   solve/hc4_contractor.cpp
   solve/krawczyk.cpp
   solve/newton_polish.cpp
   solve/search.cpp
+  solve/serial_driver.cpp
   solve/shaving_contractor.cpp
   solve/solution_set.cpp
 )

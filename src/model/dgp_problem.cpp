@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "cdpr/model/formulation_r1.hpp"
+#include "cdpr/model/tension_filter.hpp"
 
 namespace cdpr::model {
 
@@ -57,6 +58,7 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
             throw std::invalid_argument(std::string("search.domain.") + kUnknownNames[i] +
                                         ": the bounds leave nothing to search (lower > upper, or outside the reach of the cable)");
     system_ = build_r1(robot_, canonical);
+    system_.box_filter = [robot = robot_](Box& b) { return contract_tensions(robot, b); };
 }
 
 std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) const {

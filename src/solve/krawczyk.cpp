@@ -1,5 +1,7 @@
 #include "cdpr/solve/krawczyk.hpp"
 
+#include "cdpr/interval/extended_division.hpp"
+
 #include <Eigen/Dense>
 #include <cfloat>
 #include <stdexcept>
@@ -14,7 +16,8 @@ namespace {
 using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kMaxDim, kMaxDim>;
 }
 
-Krawczyk::Krawczyk(const expr::Tape& tape) : tape_(&tape), n_(tape.num_vars()) {
+Krawczyk::Krawczyk(const expr::Tape& tape, bool hansen_sengupta)
+    : tape_(&tape), n_(tape.num_vars()), hansen_sengupta_(hansen_sengupta) {
     if (tape.num_equations() != n_) throw std::invalid_argument("Krawczyk needs a square system");
 }
 
@@ -97,10 +100,35 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
             cfr += Ca[i][k] * frad;
         }
         const double rad = (cfr + g * cfa) * (1.0 + g) + tiny;
+        Cf_[i] = Interval(interval::down(cf - rad), interval::up(cf + rad));
         // K_i = m_i - (C f(m))_i + sum_j M_ij d_j
-        Interval acc = Interval(m_[i]) - Interval(interval::down(cf - rad), interval::up(cf + rad));
+        Interval acc = Interval(m_[i]) - Cf_[i];
         for (int j = 0; j < n; ++j) acc += M_[i * n + j] * d[j];
         K_[i] = acc;
+    }
+    if (!hansen_sengupta_) return true;
+    // Hansen-Sengupta sweep on C J (x - m) = -C f(m), with C J = I - M, started from
+    // y = (X ∩ K) - m: y_i <- y_i ∩ (-Cf_i + sum_{j != i} M_ij y_j) / (1 - M_ii). Every zero's
+    // y solves the preconditioned linear enclosure, so none is lost.
+    Interval y[kMaxDim];
+    for (int j = 0; j < n; ++j) {
+        y[j] = interval::intersect(box[j], K_[j]);
+        if (y[j].is_empty()) {
+            excluded = true;
+            return true;
+        }
+        y[j] = y[j] - Interval(m_[j]);
+    }
+    for (int i = 0; i < n; ++i) {
+        Interval s = -Cf_[i];
+        for (int j = 0; j < n; ++j)
+            if (j != i) s += M_[i * n + j] * y[j];
+        y[i] = interval::intersect_quotient(y[i], s, Interval(1.0) - M_[i * n + i]);
+        if (y[i].is_empty()) {
+            excluded = true;
+            return true;
+        }
+        H_[i] = y[i] + Interval(m_[i]);
     }
     return true;
 }
@@ -113,6 +141,7 @@ Krawczyk::Outcome Krawczyk::step(Box& box, expr::Workspace& w) {
     for (int i = 0; i < n_; ++i) {
         inside = inside && box[i].interior_contains(K_[i]);
         box[i] = interval::intersect(box[i], K_[i]);
+        if (hansen_sengupta_) box[i] = interval::intersect(box[i], H_[i]);
         if (box[i].is_empty()) return Outcome::NoSolution;
     }
     return inside ? Outcome::Unique : Outcome::Unknown;

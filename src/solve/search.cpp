@@ -46,7 +46,8 @@ bool Search::contract(Box& box, SearchStats& stats, bool& unique) {
         const bool feasible = hc4_.contract(box, w_, hc4_rounds);
         stats.contractions += hc4_rounds;
         if (!feasible) return false;
-        for (int it = 0; it < options_.newton_iterations; ++it) {
+        const int newton_iterations = box.max_width() <= options_.newton_width ? options_.newton_iterations : 0;
+        for (int it = 0; it < newton_iterations; ++it) {
             const double s = size_of(box);
             ++stats.newton_steps;
             ++stats.contractions;

@@ -166,3 +166,14 @@ TEST_CASE("every operation still encloses under flush-to-zero, near the underflo
     }
     REQUIRE(failures == 0);
 }
+
+TEST_CASE("a NaN never becomes a bound", "[interval]") {
+    const double inf = std::numeric_limits<double>::infinity();
+    // inf - inf and inf / inf carry no information: the result must be the whole line.
+    CHECK(cdpr::interval::down(inf - inf) == -inf);
+    CHECK(cdpr::interval::up(inf - inf) == inf);
+    const Interval q = Interval(1.0, inf) / Interval(1.0, inf);
+    CHECK(q.contains(1e300));
+    CHECK(q.contains(1e-300));
+    CHECK_FALSE(q.is_empty());
+}

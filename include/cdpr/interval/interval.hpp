@@ -93,6 +93,7 @@ inline Interval operator/(const Interval& a, const Interval& b) {
     if (b.contains_zero()) return Interval::entire();
     const double q1 = a.lo() / b.lo(), q2 = a.lo() / b.hi();
     const double q3 = a.hi() / b.lo(), q4 = a.hi() / b.hi();
+    if (!(q1 == q1 && q2 == q2 && q3 == q3 && q4 == q4)) return Interval::entire();  // inf / inf
     return {down(std::min(std::min(q1, q2), std::min(q3, q4))),
             up(std::max(std::max(q1, q2), std::max(q3, q4)))};
 }

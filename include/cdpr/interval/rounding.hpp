@@ -24,10 +24,12 @@
 // 2^-1022 of e, where x >= r(1 - u) > 0 anyway.
 // Requirements: IEEE double, round-to-nearest mode (the default), no -ffast-math, and no
 // contraction into FMA across these lines (the project compiles with -ffp-contract=off).
-// Overflow: if r = +inf, r - e is NaN; the comparison below maps it to DBL_MAX, which is a
-// valid lower bound since x > DBL_MAX in that case (and symmetrically for `up`).
+// Overflow: if r = +inf, r - e is NaN; it maps to DBL_MAX, a valid lower bound since x > DBL_MAX
+// in that case (and symmetrically for `up`). A NaN r (inf - inf, inf / inf: no information)
+// maps to -inf (to +inf in `up`), so a NaN never becomes a bound, let alone an empty interval.
 #include <cfloat>
 #include <cmath>
+#include <limits>
 
 namespace cdpr::interval {
 
@@ -37,13 +39,15 @@ inline constexpr double kWidenAbsolute = DBL_MIN;  // 2^-1022, the smallest norm
 // A bound that is <= the exact value whose round-to-nearest is r.
 inline double down(double r) {
     const double d = r - (std::fabs(r) * kWidenRelative + kWidenAbsolute);
-    return d < DBL_MAX ? d : DBL_MAX;  // NaN (r = +inf) -> DBL_MAX; compiles to minsd
+    if (d < DBL_MAX) [[likely]] return d;
+    return r == r ? DBL_MAX : -std::numeric_limits<double>::infinity();
 }
 
 // A bound that is >= the exact value whose round-to-nearest is r.
 inline double up(double r) {
     const double u = r + (std::fabs(r) * kWidenRelative + kWidenAbsolute);
-    return u > -DBL_MAX ? u : -DBL_MAX;
+    if (u > -DBL_MAX) [[likely]] return u;
+    return r == r ? -DBL_MAX : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace cdpr::interval

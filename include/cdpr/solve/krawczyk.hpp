@@ -3,7 +3,9 @@
 //   K(X) = m - C f(m) + (I - C J(X)) (X - m),   m = mid(X).
 // Every zero of f in X lies in K(X), so X can be replaced by X ∩ K(X); and K(X) ⊂ int X proves
 // that X holds exactly one zero (the uniqueness certificate). Before the Krawczyk operator the
-// step also applies the mean-value form f(X) ⊂ f(m) + J(X)(X - m) as a cheap exclusion test.
+// step also applies the mean-value form f(X) ⊂ f(m) + J(X)(X - m) as a cheap exclusion test,
+// and optionally a Hansen-Sengupta (preconditioned Gauss-Seidel) sweep, which contracts more
+// than K on boxes where Newton cannot yet certify.
 // Needs a square system. All buffers are members: one Krawczyk per thread, no allocation.
 #include <array>
 
@@ -14,7 +16,8 @@ namespace cdpr::solve {
 
 class Krawczyk {
 public:
-    explicit Krawczyk(const expr::Tape& tape);
+    // hansen_sengupta: also contract with a Hansen-Sengupta sweep (the certificate stays K's).
+    explicit Krawczyk(const expr::Tape& tape, bool hansen_sengupta = true);
 
     enum class Outcome { NoSolution, Unique, Unknown };
     // X <- X ∩ K(X). Unique: the (new) box holds exactly one zero.
@@ -32,7 +35,8 @@ private:
     const expr::Tape* tape_;
     int n_;
     std::array<interval::Interval, interval::kMaxDim * interval::kMaxDim> J_{}, M_{};
-    std::array<interval::Interval, interval::kMaxDim> fX_{}, fm_{}, K_{};
+    std::array<interval::Interval, interval::kMaxDim> fX_{}, fm_{}, K_{}, Cf_{}, H_{};
+    bool hansen_sengupta_ = true;
     std::array<double, interval::kMaxDim> m_{};
     bool jacobian_valid_ = false;
 };
