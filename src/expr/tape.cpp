@@ -186,10 +186,10 @@ inline bool bounded(double x) { return std::isfinite(x); }
 inline bool bounded(const Interval& x) { return std::isfinite(x.lo()) && std::isfinite(x.hi()); }
 }  // namespace
 
-void Tape::jacobian(const double* x, double* f, double* J, Workspace& w) const {
-    const int n = num_vars_;
-    std::fill(J, J + num_equations() * n, 0.0);
-    for (int e = 0; e < num_equations(); ++e) {
+void Tape::jacobian(const double* x, double* f, double* J, Workspace& w, int rows) const {
+    const int n = num_vars_, m = rows < 0 ? num_equations() : rows;
+    std::fill(J, J + m * n, 0.0);
+    for (int e = 0; e < m; ++e) {
         const int* first = cone_.data() + cone_begin_[e];
         const int* last = cone_.data() + cone_begin_[e + 1];
         if (forward(e, x, w.pv.data()) != Forward::Ok) {
@@ -203,11 +203,11 @@ void Tape::jacobian(const double* x, double* f, double* J, Workspace& w) const {
     }
 }
 
-bool Tape::jacobian(const Box& box, Interval* f, Interval* J, Workspace& w) const {
-    const int n = num_vars_;
-    std::fill(J, J + num_equations() * n, Interval(0.0));
+bool Tape::jacobian(const Box& box, Interval* f, Interval* J, Workspace& w, int rows) const {
+    const int n = num_vars_, m = rows < 0 ? num_equations() : rows;
+    std::fill(J, J + m * n, Interval(0.0));
     bool ok = true;
-    for (int e = 0; e < num_equations(); ++e) {
+    for (int e = 0; e < m; ++e) {
         const int* first = cone_.data() + cone_begin_[e];
         const int* last = cone_.data() + cone_begin_[e + 1];
         if (forward(e, box, w.v.data()) != Forward::Ok) {

@@ -61,15 +61,57 @@ std::array<T, 12> r1_equations(const CanonicalRobot& r, const T* y, Lift lift) {
     return f;
 }
 
+// Redundant consequences of (10): the moment of all forces about the axis through two platform
+// points, on which two cables act, involves only the third cable and the load. About b_j b_k:
+//   t_i [(b_i - b_j) x (a_i - b_i)] . (b_k - b_j) + Q [(g - b_j) x e_z] . (b_k - b_j) = 0,
+// one tension against the pose alone: with t_i >= 0 it fixes the sign of the load's moment.
+template <class T, class Lift>
+std::array<T, 3> screw_equations(const CanonicalRobot& r, const T* y, Lift lift) {
+    auto p = [&](int i, int k) { return y[3 * i + k]; };
+    T u[3], v[3];
+    for (int k = 0; k < 3; ++k) {
+        u[k] = p(1, k) - p(0, k);
+        v[k] = p(2, k) - p(0, k);
+    }
+    T gb1[2];  // (g - b1)_x, (g - b1)_y
+    gb1[0] = lift(r.alpha) * u[0] + lift(r.beta) * v[0] + lift(r.gamma) * (u[1] * v[2] - u[2] * v[1]);
+    gb1[1] = lift(r.alpha) * u[1] + lift(r.beta) * v[1] + lift(r.gamma) * (u[2] * v[0] - u[0] * v[2]);
+    const double Q = r.load;
+    // i: the cable whose tension the equation isolates; axis from point j to point k.
+    auto equation = [&](int i, int j, int k) {
+        T bi_bj[3], ai_bi[3], axis[3];
+        for (int c = 0; c < 3; ++c) {
+            bi_bj[c] = p(i, c) - p(j, c);
+            ai_bi[c] = lift(r.a[i](c)) - p(i, c);
+            axis[c] = p(k, c) - p(j, c);
+        }
+        const T cable = (bi_bj[1] * ai_bi[2] - bi_bj[2] * ai_bi[1]) * axis[0] +
+                        (bi_bj[2] * ai_bi[0] - bi_bj[0] * ai_bi[2]) * axis[1] +
+                        (bi_bj[0] * ai_bi[1] - bi_bj[1] * ai_bi[0]) * axis[2];
+        // g - b_j = (g - b1) - (b_j - b1)
+        const T gx = j == 0 ? gb1[0] : gb1[0] - (p(j, 0) - p(0, 0));
+        const T gy = j == 0 ? gb1[1] : gb1[1] - (p(j, 1) - p(0, 1));
+        const T load = gy * axis[0] - gx * axis[1];
+        return cable * (y[9 + i] * lift(1.0 / r.rho[i])) + lift(Q) * load;
+    };
+    return {equation(0, 1, 2), equation(1, 0, 2), equation(2, 0, 1)};
+}
+
 }  // namespace
 
-solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain) {
+solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain, bool redundant) {
     expr::Graph graph;  // the tape copies what it needs
     Expr y[12];
     for (int i = 0; i < 12; ++i) y[i] = expr::variable(graph, i);
-    const auto f = r1_equations<Expr>(robot, y, [&](double c) { return expr::constant(graph, c); });
+    auto lift = [&](double c) { return expr::constant(graph, c); };
+    const auto f = r1_equations<Expr>(robot, y, lift);
+    std::vector<Expr> equations(f.begin(), f.end());
+    if (redundant) {
+        const auto extra = screw_equations<Expr>(robot, y, lift);
+        equations.insert(equations.end(), extra.begin(), extra.end());
+    }
     solve::System s;
-    s.tape = expr::Tape(graph, std::vector<Expr>(f.begin(), f.end()), 12);
+    s.tape = expr::Tape(graph, equations, 12);
     s.names = {"x1", "y1", "z1", "x2", "y2", "z2", "x3", "y3", "z3", "tau1", "tau2", "tau3"};
     s.domain = domain;
     return s;
@@ -77,6 +119,10 @@ solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain)
 
 std::array<double, 12> r1_residuals(const CanonicalRobot& robot, const double* y) {
     return r1_equations<double>(robot, y, [](double c) { return c; });
+}
+
+std::array<double, 3> r1_screw_residuals(const CanonicalRobot& robot, const double* y) {
+    return screw_equations<double>(robot, y, [](double c) { return c; });
 }
 
 }  // namespace cdpr::model

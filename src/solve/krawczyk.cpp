@@ -18,13 +18,13 @@ using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowM
 
 Krawczyk::Krawczyk(const expr::Tape& tape, bool hansen_sengupta)
     : tape_(&tape), n_(tape.num_vars()), hansen_sengupta_(hansen_sengupta) {
-    if (tape.num_equations() != n_) throw std::invalid_argument("Krawczyk needs a square system");
+    if (tape.num_equations() < n_) throw std::invalid_argument("Krawczyk needs a square system");
 }
 
 bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded) {
     const int n = n_;
     excluded = false;
-    jacobian_valid_ = tape_->jacobian(box, fX_.data(), J_.data(), w);
+    jacobian_valid_ = tape_->jacobian(box, fX_.data(), J_.data(), w, n);
     if (!jacobian_valid_) return false;
 
     // C = mid(J)^-1 in double: any matrix is a valid preconditioner, so no rounding concern.

@@ -7,19 +7,19 @@ namespace cdpr::solve {
 
 double max_residual(const expr::Tape& tape, const std::vector<double>& x, expr::Workspace& w) {
     double r = 0.0;
-    for (int e = 0; e < tape.num_equations(); ++e) r = std::max(r, std::fabs(tape.eval(e, x.data(), w)));
+    for (int e = 0; e < tape.num_vars(); ++e) r = std::max(r, std::fabs(tape.eval(e, x.data(), w)));
     return r;
 }
 
 double newton_polish(const expr::Tape& tape, const interval::Box& region, std::vector<double>& x,
                      expr::Workspace& w, int max_iterations) {
-    const int n = tape.num_vars(), m = tape.num_equations();
+    const int n = tape.num_vars(), m = n;  // the square system
     Eigen::MatrixXd J(m, n);
     Eigen::VectorXd f(m);
     std::vector<double> Jrow(static_cast<std::size_t>(m) * n), fv(m), trial(n);
     double best = max_residual(tape, x, w);
     for (int it = 0; it < max_iterations && best > 0.0; ++it) {
-        tape.jacobian(x.data(), fv.data(), Jrow.data(), w);
+        tape.jacobian(x.data(), fv.data(), Jrow.data(), w, m);
         for (int e = 0; e < m; ++e) {
             f(e) = fv[e];
             for (int j = 0; j < n; ++j) J(e, j) = Jrow[e * n + j];

@@ -1,6 +1,7 @@
 #include "cdpr/solve/search.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "cdpr/interval/flush_to_zero.hpp"
 #include "cdpr/solve/bisector.hpp"
@@ -112,6 +113,21 @@ Search::Fate Search::process(Box& box, SolutionSet& found, SearchStats& stats) {
         return Fate::Solved;
     }
     if (box.max_width() < options_.epsilon) {
+        // HC4 can shrink a box around a regular root to a few ulps, too thin for K(X) ⊂ int X to
+        // show; try the test on slightly inflated copies (epsilon-inflation) before giving up.
+        for (const double scale : {1e-9, 1e-6, 1e-3}) {
+            Box inflated = box;
+            for (std::size_t i = 0; i < box.size(); ++i) {
+                const double r = std::max(box[i].width(), scale * (options_.epsilon + std::fabs(box[i].mid())));
+                inflated[i] = {box[i].lo() - r, box[i].hi() + r};
+            }
+            ++stats.newton_steps;
+            if (newton_.proves_unique(inflated, w_)) {
+                ++stats.certified;
+                found.add(certify(inflated, stats));
+                return Fate::Solved;
+            }
+        }
         ++stats.uncertain;
         Solution s;
         s.status = SolutionStatus::Uncertain;
@@ -137,7 +153,7 @@ SearchResult Search::run(const Box& start, std::uint64_t bisection_budget) {
     SearchResult result;
     SolutionSet found;
     std::vector<Box> stack{start};
-    const int m = system_->tape.num_equations();
+    const int m = system_->num_vars();  // rows of the Newton Jacobian
     while (!stack.empty() && result.stats.bisections < bisection_budget) {
         Box box = stack.back();
         stack.pop_back();

@@ -39,12 +39,12 @@ public:
     // forward and one backward pass over the equation's cone. False when that part is empty.
     bool revise(int e, interval::Box& box, Workspace& w) const;
 
-    // f(x) and its Jacobian, row-major num_equations x num_vars.
-    void jacobian(const double* x, double* f, double* J, Workspace& w) const;
+    // f(x) and its Jacobian for the first `rows` equations (-1: all), row-major rows x num_vars.
+    void jacobian(const double* x, double* f, double* J, Workspace& w, int rows = -1) const;
     // Enclosures of f and of its Jacobian over the box. Returns false when some entry is
     // unbounded (division by or square root near zero), in which case J must not be used.
     bool jacobian(const interval::Box& box, interval::Interval* f, interval::Interval* J,
-                  Workspace& w) const;
+                  Workspace& w, int rows = -1) const;
 
     // Indices of the variables equation e depends on, ascending.
     std::vector<int> variables_of(int e) const;

@@ -9,10 +9,14 @@ namespace cdpr::model {
 
 inline constexpr int kR1Unknowns = 12;
 
-// Builds the 12 equations in the order (5a-c), (6a-c), (10a-f) into a System over `domain`.
-solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain);
+// Builds the 12 equations in the order (5a-c), (6a-c), (10a-f) into a System over `domain`;
+// with `redundant`, three more (moments about the axes b2b3, b1b3, b1b2, each isolating one
+// tension) that HC4 uses and Newton does not.
+solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain, bool redundant = false);
 
 // The 12 R1 residuals at a canonical-frame point (x1..z3, tau1..tau3), in double.
 std::array<double, 12> r1_residuals(const CanonicalRobot& robot, const double* y);
+// The three redundant moment equations at a point (zero at every equilibrium).
+std::array<double, 3> r1_screw_residuals(const CanonicalRobot& robot, const double* y);
 
 }  // namespace cdpr::model

@@ -6,7 +6,8 @@
 // step also applies the mean-value form f(X) ⊂ f(m) + J(X)(X - m) as a cheap exclusion test,
 // and optionally a Hansen-Sengupta (preconditioned Gauss-Seidel) sweep, which contracts more
 // than K on boxes where Newton cannot yet certify.
-// Needs a square system. All buffers are members: one Krawczyk per thread, no allocation.
+// Uses the first num_vars equations of the tape (the square system; any further ones are
+// redundant and left to HC4). All buffers are members: one Krawczyk per thread, no allocation.
 #include <array>
 
 #include "cdpr/expr/tape.hpp"

@@ -12,6 +12,7 @@ namespace cdpr::solve {
 double newton_polish(const expr::Tape& tape, const interval::Box& region, std::vector<double>& x,
                      expr::Workspace& w, int max_iterations = 12);
 
+// max |f_e(x)| over the square system (the first num_vars equations).
 double max_residual(const expr::Tape& tape, const std::vector<double>& x, expr::Workspace& w);
 
 }  // namespace cdpr::solve

@@ -1,5 +1,7 @@
 #pragma once
-// A square system of equations f(x) = 0 to solve over a domain: the equations on a tape, the
+// A system of equations f(x) = 0 to solve over a domain: the equations on a tape (the first
+// num_vars of them form the square system Newton and the certificate use; any further ones are
+// redundant consequences that HC4 uses to prune), the
 // names of the unknowns, the box to search, which equations the contractors use, and an
 // optional problem-specific box filter (e.g. a tension test). The search knows nothing more.
 #include <functional>

@@ -1,0 +1,135 @@
+// The generic search on small systems with known solutions.
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cmath>
+
+#include "cdpr/solve/search.hpp"
+#include "cdpr/solve/serial_driver.hpp"
+
+using namespace cdpr;
+using interval::Box;
+using interval::Interval;
+
+namespace {
+
+// x^2 + y^2 = 1, y = 2x - 1/2: two regular solutions.
+solve::System circle_line() {
+    expr::Graph g;
+    const auto x = expr::variable(g, 0), y = expr::variable(g, 1);
+    solve::System s;
+    s.tape = expr::Tape(g, {sqr(x) + sqr(y) - 1.0, y - 2.0 * x + 0.5}, 2);
+    s.names = {"x", "y"};
+    s.domain = Box(2);
+    s.domain[0] = {-2.0, 2.0};
+    s.domain[1] = {-2.0, 2.0};
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("the search certifies both solutions of a circle and a line", "[solve]") {
+    const solve::System s = circle_line();
+    solve::Search search(s, {});
+    const auto r = search.run(s.domain);
+    REQUIRE(r.residual.empty());
+    REQUIRE(r.solutions.size() == 2);
+    const double root = std::sqrt(19.0);
+    const double xs[2] = {(2.0 - root) / 10.0, (2.0 + root) / 10.0};  // sorted
+    for (int k = 0; k < 2; ++k) {
+        const auto& sol = r.solutions[k];
+        CHECK(sol.status == solve::SolutionStatus::Certified);
+        CHECK(sol.point[0] == Approx(xs[k]).margin(1e-12));
+        CHECK(sol.point[1] == Approx(2 * xs[k] - 0.5).margin(1e-12));
+        CHECK(sol.enclosure[0].contains(xs[k]));
+        CHECK(sol.enclosure.max_width() < 1e-9);
+        CHECK(sol.enclosure.subset_of(sol.unique_region));
+        CHECK(sol.residual < 1e-12);
+    }
+}
+
+TEST_CASE("a double root is reported as one uncertain solution, not dropped", "[solve]") {
+    expr::Graph g;
+    const auto x = expr::variable(g, 0), y = expr::variable(g, 1);
+    solve::System s;
+    // The line y = 1 is tangent to the circle at (0, 1): Newton cannot certify it.
+    s.tape = expr::Tape(g, {sqr(x) + sqr(y) - 1.0, y - 1.0}, 2);
+    s.domain = Box(2);
+    s.domain[0] = {-2.0, 2.0};
+    s.domain[1] = {-2.0, 2.0};
+    solve::SearchOptions o;
+    o.epsilon = 1e-4;
+    solve::Search search(s, o);
+    const auto r = search.run(s.domain);
+    REQUIRE(r.solutions.size() == 1);
+    CHECK(r.solutions[0].status == solve::SolutionStatus::Uncertain);
+    CHECK(r.solutions[0].enclosure[0].contains(0.0));
+    CHECK(r.solutions[0].enclosure[1].contains(1.0));
+}
+
+TEST_CASE("a system without solutions in the domain ends with none", "[solve]") {
+    expr::Graph g;
+    const auto x = expr::variable(g, 0), y = expr::variable(g, 1);
+    solve::System s;
+    s.tape = expr::Tape(g, {sqr(x) + sqr(y) - 1.0, y - 5.0}, 2);
+    s.domain = Box(2);
+    s.domain[0] = {-2.0, 2.0};
+    s.domain[1] = {-2.0, 2.0};
+    solve::Search search(s, {});
+    const auto r = search.run(s.domain);
+    CHECK(r.solutions.empty());
+    CHECK(r.residual.empty());
+}
+
+TEST_CASE("a bisection budget returns residual boxes that, with the solutions, cover the box", "[solve]") {
+    // x^2 + y^2 = 1, x y = 1/4: four solutions, x + y = ±sqrt(3/2), x - y = ±sqrt(1/2).
+    expr::Graph g;
+    const auto x = expr::variable(g, 0), y = expr::variable(g, 1);
+    solve::System s;
+    s.tape = expr::Tape(g, {sqr(x) + sqr(y) - 1.0, x * y - 0.25}, 2);
+    s.domain = Box(2);
+    s.domain[0] = {-3.0, 3.0};
+    s.domain[1] = {-3.0, 3.0};
+    std::vector<std::array<double, 2>> roots;
+    for (double sp : {-1.0, 1.0})
+        for (double sm : {-1.0, 1.0}) {
+            const double a = sp * std::sqrt(1.5), b = sm * std::sqrt(0.5);
+            roots.push_back({0.5 * (a + b), 0.5 * (a - b)});
+        }
+    for (int bisector = 0; bisector < 2; ++bisector) {
+        solve::SearchOptions o;
+        o.bisector = bisector ? solve::Bisector::Smear : solve::Bisector::LargestFirst;
+        solve::Search search(s, o);
+        const auto r = search.run(s.domain, 2);
+        CHECK(r.stats.bisections == 2);
+        CHECK_FALSE(r.residual.empty());
+        // Every solution of the whole box is either found or inside a residual box.
+        for (const auto& p : roots) {
+            bool covered = false;
+            for (const auto& b : r.residual) covered = covered || b.contains(p);
+            for (const auto& sol : r.solutions) covered = covered || sol.enclosure.contains(p);
+            CHECK(covered);
+        }
+        // Continuing from the residual boxes finds exactly the four solutions.
+        solve::SerialDriver driver(s, o);
+        const auto rest = driver.run(r.residual);
+        solve::SolutionSet merged;
+        merged.add(r.solutions);
+        merged.add(rest.solutions);
+        CHECK(merged.sorted().size() == 4);
+        CHECK(search.run(s.domain).solutions.size() == 4);
+    }
+}
+
+TEST_CASE("the serial driver stops at a box limit and keeps the unexplored boxes", "[solve]") {
+    const solve::System s = circle_line();
+    solve::SerialDriver driver(s, {});
+    solve::Limits limits;
+    limits.max_boxes = 1;
+    const auto r = driver.run({s.domain}, limits, {}, 1.0, 1);
+    CHECK_FALSE(r.complete);
+    CHECK_FALSE(r.pending.empty());
+    const auto rest = driver.run(r.pending);
+    CHECK(rest.complete);
+    CHECK(rest.solutions.size() + r.solutions.size() == 2);
+}
