@@ -18,3 +18,4 @@ cdpr_unit_tests(expr expr/test_tape.cpp)
 # Benchmarks: plain executables, not CTest tests.
 add_subdirectory(bench)
 cdpr_unit_tests(solve solve/test_search.cpp solve/test_solution_set.cpp solve/test_krawczyk.cpp)
+cdpr_unit_tests(model model/test_r1.cpp model/test_known_equilibrium.cpp)

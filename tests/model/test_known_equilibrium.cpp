@@ -1,0 +1,48 @@
+// Property test: random robots built around a known equilibrium. Pick a pose and positive
+// tensions whose cable wrench is a pure force (zero pitch), put G on its line of action, take the
+// load equal and opposite and the cable lengths from the pose: the solver must return that pose.
+// It cannot know the other equilibria; it checks that this one is never lost. Each case has a
+// time cap; a capped run must still hold the pose in a found solution or an unexplored box.
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+#include <random>
+
+#include "cdpr/solve/serial_driver.hpp"
+#include "known_equilibrium.hpp"
+
+using namespace cdpr;
+
+TEST_CASE("random robots with a known equilibrium: the solver returns it", "[model][property]") {
+    std::mt19937_64 rng(1788);
+    int found_certified = 0, cases = 0;
+    for (int attempts = 0; cases < 6; ++attempts) {
+        REQUIRE(attempts < 10000);  // the generator accepts about one draw in four
+        const auto known = test::random_known_equilibrium(rng);
+        if (!known) continue;
+        ++cases;
+        const model::DgpProblem p(known->spec);
+        solve::SerialDriver driver(p.system(), {});
+        solve::Limits limits;
+        limits.max_time_s = 8.0;
+        const auto r = driver.run({p.canonical_domain()}, limits);
+        bool held = false;
+        for (const auto& s : r.solutions) {
+            const auto rep = p.report(s);
+            if (!rep) continue;
+            bool same = true;
+            for (int i = 0; i < 12; ++i) same = same && std::fabs(rep->point[i] - known->pose[i]) < 1e-6;
+            if (same) {
+                held = true;
+                found_certified += s.status == solve::SolutionStatus::Certified;
+            }
+        }
+        // Capped: the pose must lie in a box that is still to be searched (canonical frame).
+        const auto canonical = test::to_canonical(p, known->pose);
+        for (const auto& b : r.pending) held = held || b.contains(canonical);
+        INFO("case " << cases << ": complete " << r.complete << ", " << r.solutions.size() << " solutions, "
+                     << r.stats.boxes << " boxes");
+        CHECK(held);
+    }
+    CHECK(found_certified >= 3);  // most cases finish within the cap
+}
