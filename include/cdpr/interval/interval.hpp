@@ -91,11 +91,17 @@ inline Interval operator*(double c, const Interval& a) {
 }
 inline Interval operator/(const Interval& a, const Interval& b) {
     if (b.contains_zero()) return Interval::entire();
-    const double q1 = a.lo() / b.lo(), q2 = a.lo() / b.hi();
-    const double q3 = a.hi() / b.lo(), q4 = a.hi() / b.hi();
-    if (!(q1 == q1 && q2 == q2 && q3 == q3 && q4 == q4)) return Interval::entire();  // inf / inf
-    return {down(std::min(std::min(q1, q2), std::min(q3, q4))),
-            up(std::max(std::max(q1, q2), std::max(q3, q4)))};
+    // The sign of b fixes which bound of b each bound of a is divided by: two divisions, not four.
+    double lo, hi;
+    if (b.lo() > 0.0) {
+        lo = a.lo() / (a.lo() >= 0.0 ? b.hi() : b.lo());
+        hi = a.hi() / (a.hi() >= 0.0 ? b.lo() : b.hi());
+    } else {
+        lo = a.hi() / (a.hi() >= 0.0 ? b.hi() : b.lo());
+        hi = a.lo() / (a.lo() >= 0.0 ? b.lo() : b.hi());
+    }
+    if (!(lo == lo && hi == hi)) return Interval::entire();  // inf / inf
+    return {down(lo), up(hi)};
 }
 inline Interval sqr(const Interval& a) {
     if (a.lo() >= 0.0) return {std::max(0.0, down(a.lo() * a.lo())), up(a.hi() * a.hi())};
