@@ -19,3 +19,35 @@ add_library(cdpr_core
 )
 target_include_directories(cdpr_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(cdpr_core PUBLIC Eigen3::Eigen)
+
+# io layer: config loading and result writers (the only place YAML and JSON appear).
+target_sources(cdpr_core PRIVATE
+  io/config.cpp
+  io/output_dir.cpp
+  io/pending_csv.cpp
+  io/provenance.cpp
+  io/solutions_csv.cpp
+  io/summary_json.cpp
+  io/yaml_field.cpp
+  io/yaml_to_json.cpp
+)
+target_link_libraries(cdpr_core PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
+
+# parallel layer: the MPI master/worker scheme (the only place MPI appears).
+add_library(cdpr_parallel
+  parallel/master.cpp
+  parallel/worker.cpp
+)
+target_link_libraries(cdpr_parallel PUBLIC cdpr_core Boost::mpi Boost::serialization MPI::MPI_CXX)
+
+# The command line, at build/cdpr-dgp.
+add_executable(cdpr-dgp
+  app/main.cpp
+  app/check_command.cpp
+  app/cli.cpp
+  app/progress_line.cpp
+  app/solve_command.cpp
+  app/terminal_table.cpp
+)
+target_link_libraries(cdpr-dgp PRIVATE cdpr_core yaml-cpp nlohmann_json::nlohmann_json)
+set_target_properties(cdpr-dgp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,3 +1,7 @@
 # Benchmarks: plain executables, run by hand; not registered with CTest.
 add_executable(bench_rounding bench_rounding.cpp)
 target_link_libraries(bench_rounding PRIVATE cdpr_core)
+
+add_executable(bench_solve bench_solve.cpp)
+target_link_libraries(bench_solve PRIVATE cdpr_core)
+target_compile_definitions(bench_solve PRIVATE CDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -21,6 +21,7 @@ struct Progress {
     std::size_t pending = 0;       // boxes on the list
     std::size_t solutions = 0;
     double elapsed_s = 0.0;
+    std::size_t busy_workers = 0;  // distributed runs only
 };
 
 struct DriveResult {

@@ -1,0 +1,24 @@
+#pragma once
+// solutions.csv: one row per solution in the input frame, sorted lexicographically by point
+// (x1, y1, ..., tau3), ids from 1, numbers with 17 significant digits (they read back exactly).
+// Columns: id, the 12 coordinates, status, width, residual, then lo and hi of each coordinate.
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "cdpr/model/dgp_problem.hpp"
+
+namespace cdpr::io {
+
+// Lexicographic order of the points (ties: certified first, then narrower).
+void sort_by_point(std::vector<model::ReportedSolution>& solutions);
+
+std::string solutions_csv_header();
+
+// Writes the header and the rows, sorted by point whatever the order given.
+void write_solutions_csv(std::ostream& out, std::vector<model::ReportedSolution> solutions);
+
+// A double with 17 significant digits (round-trip), as in every CSV this tool writes.
+std::string csv_number(double v);
+
+}  // namespace cdpr::io

@@ -1,0 +1,35 @@
+#pragma once
+// summary.json (schema 1): what was run, how it ended and how long it took. Top-level keys:
+// schema, status, counts, stats, time, domain, config, provenance, and pending (only when a
+// limit stopped the run).
+#include <cstddef>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cdpr/interval/box.hpp"
+#include "cdpr/solve/search_stats.hpp"
+
+namespace cdpr::io {
+
+inline constexpr int kSummarySchema = 1;
+
+struct RunSummary {
+    std::string status = "complete";         // complete | incomplete | interrupted
+    std::size_t certified = 0, uncertain = 0;
+    solve::SearchStats stats;
+    double total_s = 0.0, solve_s = 0.0;
+    std::vector<std::string> names;          // of the unknowns, in box order
+    interval::Box searched_canonical;        // the box searched (canonical frame)
+    interval::Box requested;                 // the box asked for (input frame)
+    nlohmann::ordered_json config;                   // the config as read
+    std::size_t pending_boxes = 0;           // boxes left by a limit (written to pending.csv)
+    std::string stopped_by;                  // the limit that stopped the run: max_time | max_boxes
+};
+
+// `provenance` is the object to store under "provenance" (see provenance.hpp).
+nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::ordered_json& provenance);
+
+}  // namespace cdpr::io

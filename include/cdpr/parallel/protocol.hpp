@@ -1,0 +1,53 @@
+#pragma once
+// The master/worker protocol (paper Sec. 4.5), Boost.MPI point-to-point messages with
+// Boost.Serialization payloads. Rank 0 is the master and owns the box list; ranks 1..K-1 are
+// workers.
+//
+//   tag        direction        payload   meaning
+//   kJob       master -> worker Job       search this box for at most `budget` bisections
+//   kResult    worker -> master Result    what is left of a job: residual boxes, solutions, stats
+//   kStop      master -> worker (none)    no more work: leave the worker loop
+//   kStats     worker -> master RankStats the worker's totals, its last message
+//
+// The master keeps up to two jobs in flight per worker (one running, one queued) so a worker
+// never waits a round trip for its next box. Every job is answered by exactly one result; the
+// master sends kStop only when no job is in flight and then receives one kStats from each
+// worker, so no message is pending when the ranks finalize.
+#include <cstdint>
+#include <vector>
+
+#include <boost/serialization/vector.hpp>
+
+#include "cdpr/interval/box.hpp"
+#include "cdpr/solve/search_stats.hpp"
+#include "cdpr/solve/solution.hpp"
+
+namespace cdpr::parallel {
+
+enum Tag : int { kJob = 1, kResult = 2, kStop = 3, kStats = 4 };
+
+struct Job {
+    std::uint64_t id = 0;
+    interval::Box box;
+    std::uint64_t budget = 0;  // bisections
+
+    template <class Archive>
+    void serialize(Archive& ar, unsigned /*version*/) {
+        ar & id & box & budget;
+    }
+};
+
+struct Result {
+    std::uint64_t id = 0;
+    std::vector<interval::Box> residual;
+    std::vector<solve::Solution> solutions;
+    solve::SearchStats stats;
+    double busy_s = 0.0;  // the worker's time in Search::run for this job
+
+    template <class Archive>
+    void serialize(Archive& ar, unsigned /*version*/) {
+        ar & id & residual & solutions & stats & busy_s;
+    }
+};
+
+}  // namespace cdpr::parallel

@@ -1,0 +1,91 @@
+#include "cli.hpp"
+
+namespace cdpr::app {
+
+const char* help_text() {
+    return R"(cdpr-dgp: every equilibrium of a 3-cable parallel robot (direct geometrico-static problem),
+found by interval branch-and-contract, each enclosed in a small box and certified where possible.
+
+Usage:
+  cdpr-dgp solve CONFIG.yaml [--out DIR] [--quiet]
+  cdpr-dgp check CONFIG.yaml
+  cdpr-dgp --help | --version
+
+Commands:
+  solve CONFIG.yaml   Solve the problem the config describes. Prints the solutions as a table
+                      and writes DIR/solutions.csv and DIR/summary.json (and DIR/pending.csv when
+                      a limit stopped the search). The folder is written in full or not at all;
+                      an earlier run's folder is replaced.
+  check CONFIG.yaml   Validate the config only; prints "CONFIG: ok" and what it describes.
+
+Options:
+  -o, --out DIR       Output folder of solve (default: results/<config file name without .yaml>/).
+                      An existing DIR is replaced only if it holds an earlier run's summary.json
+                      or is empty.
+  -q, --quiet         solve: print nothing but errors (no table, no progress line).
+  -h, --help          Show this help and exit.
+  -V, --version       Show the version, git commit, compiler and build type, and exit.
+
+Exit status:
+  0  complete: the whole domain was searched
+  1  internal error
+  2  bad input (command line, config, output folder); nothing written
+  3  stopped by solver.max_time or solver.max_boxes; results are partial, pending.csv lists
+     the unexplored boxes
+  4  interrupted
+
+The config keys are documented in README.md ("Configuration"); configs/example1.yaml and
+configs/example2.yaml are the two examples of the paper.
+)";
+}
+
+CliArgs parse_args(const std::vector<std::string>& args) {
+    CliArgs a;
+    if (args.empty()) throw UsageError("no command given; try 'cdpr-dgp --help'");
+    std::vector<std::string> positional;
+    bool only_positional = false;
+    bool help = false, version = false;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& s = args[i];
+        if (only_positional || s.empty() || s[0] != '-' || s == "-") {
+            positional.push_back(s);
+        } else if (s == "--") {
+            only_positional = true;
+        } else if (s == "-h" || s == "--help") {
+            help = true;
+        } else if (s == "-V" || s == "--version") {
+            version = true;
+        } else if (s == "-q" || s == "--quiet") {
+            a.quiet = true;
+        } else if (s == "-o" || s == "--out") {
+            if (i + 1 >= args.size()) throw UsageError(s + " needs a folder name");
+            a.out = args[++i];
+        } else if (s.rfind("--out=", 0) == 0) {
+            a.out = s.substr(6);
+        } else {
+            throw UsageError("unknown option '" + s + "'; try 'cdpr-dgp --help'");
+        }
+    }
+    if (help || version) {
+        a.command = help ? Command::Help : Command::Version;
+        return a;
+    }
+    if (positional.empty()) throw UsageError("no command given; try 'cdpr-dgp --help'");
+    const std::string& cmd = positional[0];
+    if (cmd == "help") {
+        a.command = Command::Help;
+        return a;
+    }
+    if (cmd == "solve") a.command = Command::Solve;
+    else if (cmd == "check") a.command = Command::Check;
+    else throw UsageError("unknown command '" + cmd + "'; the commands are solve and check (try 'cdpr-dgp --help')");
+    if (positional.size() < 2) throw UsageError(cmd + " needs a config file: cdpr-dgp " + cmd + " CONFIG.yaml");
+    if (positional.size() > 2) throw UsageError(cmd + " takes one config file, got also '" + positional[2] + "'");
+    a.config = positional[1];
+    if (a.out && a.out->empty()) throw UsageError("--out needs a folder name");
+    if (a.command == Command::Check && (a.out || a.quiet))
+        throw UsageError(std::string(a.out ? "--out" : "--quiet") + " is an option of solve, not of check");
+    return a;
+}
+
+}  // namespace cdpr::app

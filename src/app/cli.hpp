@@ -1,0 +1,30 @@
+#pragma once
+// The command line of cdpr-dgp: parsing and the --help text.
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace cdpr::app {
+
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+enum class Command { Help, Version, Solve, Check };
+
+struct CliArgs {
+    Command command = Command::Help;
+    std::filesystem::path config;
+    std::optional<std::filesystem::path> out;  // solve: default results/<config name>/
+    bool quiet = false;
+};
+
+// Throws UsageError on a bad command line.
+CliArgs parse_args(const std::vector<std::string>& args);
+
+const char* help_text();
+
+}  // namespace cdpr::app

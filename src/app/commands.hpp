@@ -1,0 +1,20 @@
+#pragma once
+// The commands of cdpr-dgp; each returns the exit status, and throws io::ConfigError or
+// io::OutputError for bad input (main turns them into one line on stderr and status 2).
+#include <string>
+
+#include "cdpr/io/config.hpp"
+#include "cdpr/model/dgp_problem.hpp"
+#include "cli.hpp"
+
+namespace cdpr::app {
+
+int run_solve(const CliArgs& args);
+int run_check(const CliArgs& args);
+
+// The problem of a config; DgpProblem's std::invalid_argument becomes a located ConfigError.
+model::DgpProblem make_problem(const io::Config& config);
+// One line: lengths, load, tension bound, formulation and options, limits.
+std::string describe(const io::Config& config, const model::DgpProblem& problem);
+
+}  // namespace cdpr::app

@@ -1,0 +1,42 @@
+// cdpr-dgp: the command line. Dispatches to the commands and turns every failure into one
+// line on stderr and an exit status (README "Exit status").
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cdpr/io/config.hpp"
+#include "cdpr/io/output_dir.hpp"
+#include "cdpr/io/provenance.hpp"
+#include "cli.hpp"
+#include "commands.hpp"
+#include "exit_status.hpp"
+
+int main(int argc, char** argv) {
+    using namespace cdpr;
+    try {
+        const app::CliArgs args = app::parse_args(std::vector<std::string>(argv + 1, argv + argc));
+        switch (args.command) {
+            case app::Command::Help: std::cout << app::help_text(); return app::kComplete;
+            case app::Command::Version: std::cout << io::version_line() << '\n'; return app::kComplete;
+            case app::Command::Check: return app::run_check(args);
+            case app::Command::Solve: return app::run_solve(args);
+        }
+    } catch (const app::UsageError& e) {
+        std::cerr << "cdpr-dgp: error: " << e.what() << '\n';
+        return app::kBadInput;
+    } catch (const io::ConfigError& e) {
+        std::cerr << "cdpr-dgp: error: " << e.what() << '\n';
+        return app::kBadInput;
+    } catch (const io::OutputError& e) {
+        std::cerr << "cdpr-dgp: error: " << e.what() << '\n';
+        return app::kBadInput;
+    } catch (const std::exception& e) {
+        std::cerr << "cdpr-dgp: error: " << e.what() << '\n';
+        return app::kInternal;
+    } catch (...) {
+        std::cerr << "cdpr-dgp: internal error: unknown exception\n";
+        return app::kInternal;
+    }
+    return app::kInternal;
+}

@@ -1,0 +1,14 @@
+#pragma once
+// The solutions as a table for the terminal: id, status, the 12 coordinates to 4 decimals,
+// width and residual.
+#include <ostream>
+#include <vector>
+
+#include "cdpr/model/dgp_problem.hpp"
+
+namespace cdpr::app {
+
+// Rows in the order given (pass them sorted, as solutions.csv is: ids match).
+void print_solution_table(std::ostream& out, const std::vector<model::ReportedSolution>& solutions);
+
+}  // namespace cdpr::app

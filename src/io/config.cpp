@@ -1,0 +1,188 @@
+#include "cdpr/io/config.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "yaml_field.hpp"
+#include "yaml_to_json.hpp"
+
+namespace cdpr::io {
+
+namespace fs = std::filesystem;
+using detail::YamlField;
+
+namespace {
+
+const std::vector<std::string> kTopKeys = {"robot", "cables", "search", "solver"};
+const std::vector<std::string> kRobotKeys = {"base", "platform", "center_of_mass", "load"};
+const std::vector<std::string> kCablesKeys = {"lengths"};
+const std::vector<std::string> kSearchKeys = {"tension_max", "domain"};
+const std::vector<std::string> kSolverKeys = {"formulation", "epsilon",  "shaving_delta", "shaving",
+                                              "bisector",    "max_time", "max_boxes"};
+const std::vector<std::string> kFormulations = {"R1", "R2", "R3"};
+const std::vector<std::string> kBisectors = {"largest_first", "smear"};
+
+std::string read_file(const fs::path& file) {
+    const std::string name = file.string();
+    std::error_code ec;
+    const fs::file_status st = fs::status(file, ec);
+    if (ec || !fs::exists(st)) throw ConfigError(name + ": cannot read the config file: no such file");
+    if (fs::is_directory(st)) throw ConfigError(name + ": cannot read the config file: it is a directory");
+    if (!fs::is_regular_file(st)) throw ConfigError(name + ": cannot read the config file: not a regular file");
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw ConfigError(name + ": cannot read the config file: " + std::strerror(errno));
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw ConfigError(name + ": cannot read the config file: read error");
+    return text.str();
+}
+
+YAML::Node parse(const std::string& text, const std::string& name) {
+    std::vector<YAML::Node> docs;
+    try {
+        docs = YAML::LoadAll(text);
+    } catch (const YAML::Exception& e) {
+        const int line = e.mark.is_null() ? 1 : e.mark.line + 1;
+        throw ConfigError(name + ":" + std::to_string(line) + ": YAML syntax error: " + e.msg);
+    }
+    if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
+        throw ConfigError(name + ":1: top level: the file is empty; expected a map with keys " + detail::join(kTopKeys));
+    if (docs.size() > 1)
+        throw ConfigError(name + ":1: top level: the file holds " + std::to_string(docs.size()) +
+                          " YAML documents; expected one");
+    return docs[0];
+}
+
+model::Vec3 vec3(const YamlField& f) {
+    const std::vector<double> v = f.numbers(3, "a point [x, y, z] of 3 numbers");
+    return {v[0], v[1], v[2]};
+}
+
+std::array<model::Vec3, 3> points(const YamlField& f) {
+    std::array<model::Vec3, 3> out;
+    const std::vector<YamlField> items = f.items(3, "a list of 3 points [[x, y, z], [x, y, z], [x, y, z]]");
+    for (int i = 0; i < 3; ++i) out[i] = vec3(items[i]);
+    return out;
+}
+
+void read_robot(const YamlField& robot, model::Instance& in) {
+    robot.expect_map(kRobotKeys);
+    in.robot.base = points(robot.required("base"));
+    in.robot.platform = points(robot.required("platform"));
+    in.robot.center_of_mass = vec3(robot.required("center_of_mass"));
+    in.robot.load = vec3(robot.required("load"));
+}
+
+void read_cables(const YamlField& cables, model::Instance& in) {
+    cables.expect_map(kCablesKeys);
+    const std::vector<YamlField> items = cables.required("lengths").items(3, "a list of 3 cable lengths");
+    for (int i = 0; i < 3; ++i) in.lengths[i] = items[i].positive_number();
+}
+
+void read_domain(const YamlField& domain, model::ProblemSpec& spec) {
+    const std::vector<std::string> names(model::kUnknownNames.begin(), model::kUnknownNames.end());
+    domain.expect_map(names);
+    for (int i = 0; i < model::kUnknowns; ++i) {
+        const std::optional<YamlField> f = domain.optional(names[i]);
+        if (!f) continue;
+        const std::vector<double> b = f->numbers(2, "a range [lo, hi] of 2 numbers");
+        if (!(b[0] <= b[1]))
+            f->fail("the lower bound " + nlohmann::json(b[0]).dump() + " is above the upper bound " +
+                    nlohmann::json(b[1]).dump());
+        if (i >= 9 && b[0] < 0.0) f->fail("a cable tension cannot be negative; the bounds must be >= 0");
+        spec.domain[i] = interval::Interval(b[0], b[1]);
+    }
+}
+
+void read_search(const YamlField& search, model::ProblemSpec& spec) {
+    if (search.is_null()) return;  // "search:" with nothing under it
+    search.expect_map(kSearchKeys);
+    if (auto f = search.optional("tension_max")) spec.tension_max = f->positive_number();
+    if (auto f = search.optional("domain"); f && !f->is_null()) read_domain(*f, spec);
+}
+
+void read_solver(const YamlField& solver, Config& c) {
+    if (solver.is_null()) return;
+    solver.expect_map(kSolverKeys);
+    if (auto f = solver.optional("formulation")) {
+        const std::string s = f->string();
+        if (s == "R2" || s == "R3")
+            f->fail("formulation " + s + " is not implemented yet; only R1 is available for now");
+        if (s != "R1") {
+            const std::string near = detail::nearest(s, kFormulations);
+            f->fail("unknown formulation '" + s + "'" + (near.empty() ? "" : " (did you mean " + near + "?)") +
+                    "; valid: " + detail::join(kFormulations));
+        }
+        c.formulation = s;
+    }
+    if (auto f = solver.optional("epsilon")) c.options.epsilon = f->positive_number();
+    if (auto f = solver.optional("shaving_delta")) c.options.shaving_delta = f->positive_number();
+    if (auto f = solver.optional("shaving")) c.options.shaving = f->boolean();
+    if (auto f = solver.optional("bisector")) {
+        const std::string s = f->string();
+        if (!solve::parse_bisector(s, c.options.bisector)) {
+            const std::string near = detail::nearest(s, kBisectors);
+            f->fail("unknown bisector '" + s + "'" + (near.empty() ? "" : " (did you mean " + near + "?)") +
+                    "; valid: " + detail::join(kBisectors));
+        }
+    }
+    if (auto f = solver.optional("max_time")) c.limits.max_time_s = f->positive_number();
+    if (auto f = solver.optional("max_boxes")) c.limits.max_boxes = f->positive_integer();
+}
+
+// The key whose value model::validate complains about.
+std::string key_of_geometry_error(const std::string& message) {
+    if (message.rfind("base", 0) == 0) return "robot.base";
+    if (message.rfind("platform", 0) == 0) return "robot.platform";
+    if (message.rfind("cable length", 0) == 0) return "cables.lengths";
+    if (message.rfind("center_of_mass", 0) == 0) return "robot.center_of_mass";
+    if (message.rfind("load", 0) == 0) return "robot.load";
+    return "robot";
+}
+
+}  // namespace
+
+std::string Config::locate(const std::string& message) const {
+    const std::string file = path.string();
+    std::string best;
+    for (const auto& [key, line] : lines)
+        if (message.size() > key.size() && message.compare(0, key.size(), key) == 0 && message[key.size()] == ':' &&
+            key.size() > best.size())
+            best = key;
+    if (best.empty()) return file + ": " + message;
+    return file + ":" + std::to_string(lines.at(best)) + ": " + message;
+}
+
+Config load_config(const fs::path& file) {
+    Config c;
+    c.path = file;
+    c.name = file.stem().string();
+    const std::string name = file.string();
+    const YAML::Node root = parse(read_file(file), name);
+
+    const YamlField top(root, name, &c.lines);
+    top.expect_map(kTopKeys);
+    read_robot(top.required("robot"), c.spec.instance);
+    read_cables(top.required("cables"), c.spec.instance);
+    if (auto f = top.optional("search")) read_search(*f, c.spec);
+    if (auto f = top.optional("solver")) read_solver(*f, c);
+
+    try {
+        model::validate(c.spec.instance);
+    } catch (const std::invalid_argument& e) {
+        const std::string key = key_of_geometry_error(e.what());
+        const auto it = c.lines.find(key);
+        throw ConfigError(name + ":" + std::to_string(it == c.lines.end() ? 1 : it->second) + ": " + key + ": " +
+                          e.what());
+    }
+    if (!c.spec.tension_max && !std::isfinite(2.0 * c.spec.instance.robot.load.norm()))
+        throw ConfigError(name + ":" + std::to_string(c.lines.at("robot.load")) +
+                          ": robot.load: too large: the default search.tension_max, 2 |load|, is not finite");
+    c.as_read = detail::yaml_to_json(root);
+    return c;
+}
+
+}  // namespace cdpr::io

@@ -1,0 +1,44 @@
+#include "cdpr/io/solutions_csv.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace cdpr::io {
+
+std::string csv_number(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+void sort_by_point(std::vector<model::ReportedSolution>& solutions) {
+    std::stable_sort(solutions.begin(), solutions.end(),
+                     [](const model::ReportedSolution& a, const model::ReportedSolution& b) {
+                         if (a.point != b.point) return a.point < b.point;
+                         if (a.status != b.status) return a.status == solve::SolutionStatus::Certified;
+                         return a.width < b.width;
+                     });
+}
+
+std::string solutions_csv_header() {
+    std::string h = "id";
+    for (const char* n : model::kUnknownNames) h += std::string(",") + n;
+    h += ",status,width,residual";
+    for (const char* n : model::kUnknownNames) h += std::string(",") + n + "_lo," + n + "_hi";
+    return h;
+}
+
+void write_solutions_csv(std::ostream& out, std::vector<model::ReportedSolution> solutions) {
+    sort_by_point(solutions);
+    out << solutions_csv_header() << '\n';
+    for (std::size_t k = 0; k < solutions.size(); ++k) {
+        const model::ReportedSolution& s = solutions[k];
+        out << k + 1;
+        for (double v : s.point) out << ',' << csv_number(v);
+        out << ',' << solve::to_string(s.status) << ',' << csv_number(s.width) << ',' << csv_number(s.residual);
+        for (const interval::Interval& e : s.enclosure) out << ',' << csv_number(e.lo()) << ',' << csv_number(e.hi());
+        out << '\n';
+    }
+}
+
+}  // namespace cdpr::io

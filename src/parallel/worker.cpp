@@ -1,0 +1,49 @@
+#include "cdpr/parallel/worker.hpp"
+
+#include <boost/mpi/packed_oarchive.hpp>
+#include <chrono>
+
+#include "cdpr/parallel/message_wait.hpp"
+#include "cdpr/parallel/protocol.hpp"
+#include "cdpr/parallel/rank_stats.hpp"
+
+namespace cdpr::parallel {
+
+namespace mpi = boost::mpi;
+using Clock = std::chrono::steady_clock;
+
+void run_worker(const mpi::communicator& comm, const solve::System& system, const solve::SearchOptions& options) {
+    solve::Search search(system, options);
+    RankStats me;
+    me.rank = comm.rank();
+    const double cpu_at_start = process_cpu_seconds();
+    const BackoffWait waiter;
+    for (;;) {
+        const auto idle_from = Clock::now();
+        const mpi::status st = waiter.wait(comm, 0);
+        me.idle_s += std::chrono::duration<double>(Clock::now() - idle_from).count();
+        if (st.tag() == kStop) {
+            comm.recv(0, kStop);
+            break;
+        }
+        Job job;
+        comm.recv(0, kJob, job);
+        const auto busy_from = Clock::now();
+        solve::SearchResult r = search.run(job.box, job.budget);
+        Result result{job.id, std::move(r.residual), std::move(r.solutions), r.stats, 0.0};
+        result.busy_s = std::chrono::duration<double>(Clock::now() - busy_from).count();
+        me.busy_s += result.busy_s;
+        ++me.jobs;
+        me.boxes += r.stats.boxes;
+        mpi::packed_oarchive archive(comm);
+        archive << result;
+        comm.send(0, kResult, archive);
+        ++me.messages_sent;
+        me.bytes_sent += archive.size();
+    }
+    ++me.messages_sent;
+    me.cpu_s = process_cpu_seconds() - cpu_at_start;
+    comm.send(0, kStats, me);
+}
+
+}  // namespace cdpr::parallel

@@ -1,0 +1,46 @@
+// Serial solve benchmark: for each config, the median wall time of R1 solves (one core), boxes
+// processed and solutions. Not a test: it prints figures to compare, run on a quiet machine.
+//   build/tests/bench/bench_solve [--repeat N] [CONFIG.yaml ...]   (default: both paper examples)
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "cdpr/io/config.hpp"
+#include "cdpr/solve/serial_driver.hpp"
+
+using namespace cdpr;
+
+int main(int argc, char** argv) {
+    int repeat = 5;
+    std::vector<std::string> configs;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+        else configs.push_back(argv[i]);
+    }
+    if (configs.empty()) configs = {CDPR_SOURCE_DIR "/configs/example1.yaml", CDPR_SOURCE_DIR "/configs/example2.yaml"};
+    std::printf("%-24s %8s %10s %10s %10s %10s %10s\n", "config", "runs", "median_s", "min_s", "boxes", "solutions", "certified");
+    for (const std::string& path : configs) {
+        const io::Config cfg = io::load_config(path);
+        const model::DgpProblem problem(cfg.spec);
+        std::vector<double> times;
+        solve::DriveResult last;
+        for (int r = 0; r < repeat; ++r) {
+            solve::SerialDriver driver(problem.system(), cfg.options);
+            const auto t0 = std::chrono::steady_clock::now();
+            last = driver.run();
+            times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }
+        std::sort(times.begin(), times.end());
+        std::size_t reported = 0, certified = 0;
+        for (const auto& s : last.solutions)
+            if (problem.report(s)) {
+                ++reported;
+                certified += s.status == solve::SolutionStatus::Certified;
+            }
+        std::printf("%-24s %8d %10.3f %10.3f %10llu %10zu %10zu\n", cfg.name.c_str(), repeat, times[times.size() / 2],
+                    times.front(), static_cast<unsigned long long>(last.stats.boxes), reported, certified);
+    }
+}

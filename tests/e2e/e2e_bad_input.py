@@ -1,0 +1,94 @@
+#!/usr/bin/env python3
+"""End-to-end: bad input exits 2 with one line `cdpr-dgp: error: ...` on stderr and creates no
+output folder; --help, --version and check on a good config exit 0.
+
+Usage: e2e_bad_input.py CDPR_DGP SOURCE_DIR
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+failures = []
+
+
+def run(binary, args, cwd):
+    return subprocess.run([binary] + args, capture_output=True, text=True, cwd=cwd, timeout=60)
+
+
+def expect_error(binary, cwd, args, needle):
+    before = sorted(os.listdir(cwd))
+    r = run(binary, args, cwd)
+    lines = r.stderr.splitlines()
+    what = " ".join(args)
+    if r.returncode != 2:
+        failures.append(f"'{what}': exit status {r.returncode}, expected 2 (stderr: {r.stderr!r})")
+    elif len(lines) != 1 or not lines[0].startswith("cdpr-dgp: error: "):
+        failures.append(f"'{what}': stderr is not one 'cdpr-dgp: error:' line: {r.stderr!r}")
+    elif needle not in lines[0]:
+        failures.append(f"'{what}': stderr lacks {needle!r}: {lines[0]!r}")
+    if r.stdout:
+        failures.append(f"'{what}': printed on stdout: {r.stdout!r}")
+    after = sorted(os.listdir(cwd))
+    if after != before:
+        failures.append(f"'{what}': created {sorted(set(after) - set(before))}")
+
+
+def main():
+    binary, source = sys.argv[1], sys.argv[2]
+    example = os.path.join(source, "configs", "example2.yaml")
+    with open(example, encoding="utf-8") as f:
+        good = f.read()
+    with tempfile.TemporaryDirectory(prefix="cdpr-e2e-bad-") as cwd:
+        def write(name, text):
+            with open(os.path.join(cwd, name), "w", encoding="utf-8") as f:
+                f.write(text)
+        write("typo.yaml", good.replace("  lengths:", "  lenghts:"))
+        typo_line = next(i for i, l in enumerate(good.splitlines(), 1) if l.startswith("  lengths:"))
+        write("unreachable.yaml", good.replace("  tension_max: 2.0", "  tension_max: 2.0\n  domain: {x1: [100, 200]}"))
+        write("syntax.yaml", "robot: [1, 2\n")
+        os.mkdir(os.path.join(cwd, "precious"))
+        write("precious/notes.txt", "keep me\n")
+
+        expect_error(binary, cwd, ["check", "typo.yaml"],
+                     f"typo.yaml:{typo_line}: cables.lenghts: unknown key (did you mean 'lengths'?)")
+        expect_error(binary, cwd, ["solve", "typo.yaml"], f"typo.yaml:{typo_line}: cables.lenghts")
+        expect_error(binary, cwd, ["solve", "typo.yaml", "--out", "out"], "cables.lenghts")
+        expect_error(binary, cwd, ["check", "unreachable.yaml"], "search.domain.x1")
+        expect_error(binary, cwd, ["solve", "unreachable.yaml"], "search.domain.x1")
+        expect_error(binary, cwd, ["check", "syntax.yaml"], "syntax.yaml:2: YAML syntax error")
+        expect_error(binary, cwd, ["check", "missing.yaml"], "missing.yaml: cannot read the config file")
+        expect_error(binary, cwd, ["solve", example, "--out", "precious"], "refusing to replace it")
+        expect_error(binary, cwd, ["solve", example, "--out"], "--out needs a folder name")
+        expect_error(binary, cwd, ["solve"], "solve needs a config file")
+        expect_error(binary, cwd, ["check", "a.yaml", "b.yaml"], "takes one config file")
+        expect_error(binary, cwd, ["sovle", "a.yaml"], "unknown command 'sovle'")
+        expect_error(binary, cwd, ["check", example, "--frobnicate"], "unknown option '--frobnicate'")
+        expect_error(binary, cwd, [], "no command given")
+        with open(os.path.join(cwd, "precious", "notes.txt"), encoding="utf-8") as f:
+            if f.read() != "keep me\n":
+                failures.append("--out precious changed the folder")
+
+        r = run(binary, ["check", example], cwd)
+        if r.returncode != 0 or not r.stdout.startswith(example + ": ok\n") or len(r.stdout.splitlines()) != 2:
+            failures.append(f"check on a good config: status {r.returncode}, stdout {r.stdout!r}")
+        r = run(binary, ["--help"], cwd)
+        for word in ["solve", "check", "--out", "--quiet", "--help", "--version", "Exit status"]:
+            if r.returncode != 0 or word not in r.stdout:
+                failures.append(f"--help: status {r.returncode} or no mention of {word}")
+        r = run(binary, ["--version"], cwd)
+        if r.returncode != 0 or not r.stdout.startswith("cdpr-dgp "):
+            failures.append(f"--version: status {r.returncode}, stdout {r.stdout!r}")
+        leftovers = sorted(set(os.listdir(cwd)) - {"typo.yaml", "unreachable.yaml", "syntax.yaml", "precious"})
+        if leftovers:
+            failures.append(f"left behind: {leftovers}")
+
+    for f in failures:
+        print("FAIL: " + f)
+    if failures:
+        sys.exit(1)
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,243 @@
+// The config loader: valid files load with the right values and defaults; each kind of bad file
+// gives a one-line error naming the file, the line and the key.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "cdpr/io/config.hpp"
+
+namespace fs = std::filesystem;
+using cdpr::io::Config;
+using cdpr::io::ConfigError;
+using cdpr::io::load_config;
+
+namespace {
+
+// Line numbers matter: the bad variants below replace single lines of this file.
+const std::vector<std::string> kValid = {
+    "robot:",                                                                                        // 1
+    "  base: [[0, 0, 0], [10, 0, 0], [0, 12, 0]]",                                                   // 2
+    "  platform: [[0, 0, 0], [1.4142135623730951, 0, 0], [0.7071067811865476, 0.7071067811865476, 1]]",  // 3
+    "  center_of_mass: [0.7071067811865476, 0.7071067811865476, 0]",                                 // 4
+    "  load: [0, 0, 1]",                                                                             // 5
+    "cables:",                                                                                       // 6
+    "  lengths: [7.5, 10.0, 9.5]",                                                                   // 7
+    "search:",                                                                                       // 8
+    "  tension_max: 2.5",                                                                            // 9
+    "  domain: {x1: [-7.5, 7.5], y3: [2.5, 21.5], tau2: [0.1, 1.5]}",                               // 10
+    "solver:",                                                                                       // 11
+    "  formulation: R1",                                                                             // 12
+    "  epsilon: 2.0e-3",                                                                             // 13
+    "  shaving_delta: 0.05",                                                                         // 14
+    "  shaving: true",                                                                               // 15
+    "  bisector: smear",                                                                             // 16
+    "  max_time: 60",                                                                                // 17
+    "  max_boxes: 1000000",                                                                          // 18
+};
+
+class TempDir {
+public:
+    TempDir() {
+        std::string pattern = (fs::temp_directory_path() / "cdpr-test-config-XXXXXX").string();
+        REQUIRE(mkdtemp(pattern.data()) != nullptr);
+        path_ = pattern;
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path_, ec);
+    }
+    fs::path write(const std::string& name, const std::string& text) const {
+        const fs::path p = path_ / name;
+        std::ofstream(p) << text;
+        return p;
+    }
+    const fs::path& path() const { return path_; }
+
+private:
+    fs::path path_;
+};
+
+std::string joined(const std::vector<std::string>& lines) {
+    std::string s;
+    for (const std::string& l : lines) s += l + "\n";
+    return s;
+}
+
+// kValid with line `line` (1-based) replaced; an empty replacement deletes the line.
+std::string variant(int line, const std::string& replacement) {
+    std::vector<std::string> lines = kValid;
+    if (replacement.empty()) lines.erase(lines.begin() + (line - 1));
+    else lines[line - 1] = replacement;
+    return joined(lines);
+}
+
+std::string error_of(const TempDir& dir, const std::string& text) {
+    const fs::path p = dir.write("bad.yaml", text);
+    try {
+        load_config(p);
+    } catch (const ConfigError& e) {
+        const std::string m = e.what();
+        CHECK(m.find('\n') == std::string::npos);  // one line
+        return m;
+    }
+    FAIL("no ConfigError for:\n" << text);
+    return "";
+}
+
+}  // namespace
+
+TEST_CASE("a full config loads with every value", "[io][config]") {
+    TempDir dir;
+    const Config c = load_config(dir.write("full.yaml", joined(kValid)));
+    CHECK(c.name == "full");
+    CHECK(c.spec.instance.robot.base[1].x() == 10.0);
+    CHECK(c.spec.instance.robot.base[2].y() == 12.0);
+    CHECK(c.spec.instance.robot.platform[1].x() == 1.4142135623730951);
+    CHECK(c.spec.instance.robot.platform[2].z() == 1.0);
+    CHECK(c.spec.instance.robot.center_of_mass.y() == 0.7071067811865476);
+    CHECK(c.spec.instance.robot.load.z() == 1.0);
+    CHECK(c.spec.instance.lengths == std::array<double, 3>{7.5, 10.0, 9.5});
+    REQUIRE(c.spec.tension_max);
+    CHECK(*c.spec.tension_max == 2.5);
+    REQUIRE(c.spec.domain[0]);
+    CHECK(c.spec.domain[0]->lo() == -7.5);
+    CHECK(c.spec.domain[0]->hi() == 7.5);
+    REQUIRE(c.spec.domain[7]);
+    CHECK(c.spec.domain[7]->lo() == 2.5);
+    REQUIRE(c.spec.domain[10]);
+    CHECK(c.spec.domain[10]->hi() == 1.5);
+    CHECK_FALSE(c.spec.domain[1]);
+    CHECK(c.formulation == "R1");
+    CHECK(c.options.epsilon == 2.0e-3);
+    CHECK(c.options.shaving_delta == 0.05);
+    CHECK(c.options.shaving);
+    CHECK(c.options.bisector == cdpr::solve::Bisector::Smear);
+    CHECK(c.limits.max_time_s == 60.0);
+    CHECK(c.limits.max_boxes == 1000000u);
+    // The config as read, typed.
+    CHECK(c.as_read["cables"]["lengths"][1].get<double>() == 10.0);
+    CHECK(c.as_read["solver"]["shaving"].get<bool>());
+    CHECK(c.as_read["solver"]["max_boxes"].get<long long>() == 1000000);
+    CHECK(c.as_read["solver"]["bisector"] == "smear");
+    // Lines of keys, and errors found later located by them.
+    CHECK(c.lines.at("search.domain.y3") == 10);
+    CHECK(c.locate("search.domain.y3: empty") == dir.path().string() + "/full.yaml:10: search.domain.y3: empty");
+    CHECK(c.locate("something else") == dir.path().string() + "/full.yaml: something else");
+}
+
+TEST_CASE("optional sections take their defaults", "[io][config]") {
+    TempDir dir;
+    std::vector<std::string> lines(kValid.begin(), kValid.begin() + 7);
+    const Config c = load_config(dir.write("minimal.yaml", joined(lines)));
+    const cdpr::solve::SearchOptions defaults;
+    CHECK_FALSE(c.spec.tension_max);
+    for (const auto& d : c.spec.domain) CHECK_FALSE(d);
+    CHECK(c.formulation == "R1");
+    CHECK(c.options.epsilon == defaults.epsilon);
+    CHECK(c.options.shaving == defaults.shaving);
+    CHECK(c.options.bisector == defaults.bisector);
+    CHECK(std::isinf(c.limits.max_time_s));
+    CHECK(c.limits.max_boxes == cdpr::solve::Limits{}.max_boxes);
+    // Empty optional sections are allowed too.
+    lines.push_back("search:");
+    lines.push_back("solver:");
+    CHECK_NOTHROW(load_config(dir.write("empty_sections.yaml", joined(lines))));
+}
+
+TEST_CASE("the shipped example configs load with the exact data", "[io][config]") {
+    const Config c1 = load_config(fs::path(CDPR_SOURCE_DIR) / "configs/example1.yaml");
+    CHECK(c1.name == "example1");
+    CHECK(c1.spec.instance.robot.platform[1].x() == std::sqrt(2.0));
+    CHECK(c1.spec.instance.robot.platform[2].x() == std::sqrt(2.0) / 2);
+    CHECK(c1.spec.instance.lengths == std::array<double, 3>{7.5, 10.0, 9.5});
+    const Config c2 = load_config(fs::path(CDPR_SOURCE_DIR) / "configs/example2.yaml");
+    for (int i = 0; i < 3; ++i) {
+        CHECK(c2.spec.instance.robot.platform[2][i] == Approx(7 * c1.spec.instance.robot.platform[2][i]).epsilon(1e-15));
+        CHECK(c2.spec.instance.robot.center_of_mass[i] ==
+              Approx(7 * c1.spec.instance.robot.center_of_mass[i]).epsilon(1e-15));
+    }
+    CHECK(c2.spec.instance.robot.base == c1.spec.instance.robot.base);
+}
+
+TEST_CASE("bad configs give one-line errors with file, line and key", "[io][config]") {
+    TempDir dir;
+    struct Case {
+        const char* what;
+        std::string text;
+        std::string expected;
+    };
+    const std::vector<Case> cases = {
+        {"unknown key with a suggestion", variant(2, "  bse: [[0, 0, 0], [10, 0, 0], [0, 12, 0]]"),
+         "bad.yaml:2: robot.bse: unknown key (did you mean 'base'?); valid keys here: base, platform, center_of_mass, load"},
+        {"unknown top-level key", variant(11, "solvr:"), "bad.yaml:11: solvr: unknown key (did you mean 'solver'?)"},
+        {"unknown key far from any", variant(17, "  colour: blue"), "bad.yaml:17: solver.colour: unknown key; valid keys here:"},
+        {"unknown domain variable", variant(10, "  domain: {x4: [0, 1]}"), "bad.yaml:10: search.domain.x4: unknown key (did you mean 'x1'?)"},
+        {"missing required key", variant(5, ""), "bad.yaml:2: robot.load: missing required key"},
+        {"missing required section", joined({kValid.begin(), kValid.begin() + 5}), "bad.yaml:1: cables: missing required key"},
+        {"wrong type: a number for a list", variant(7, "  lengths: 7.5"),
+         "bad.yaml:7: cables.lengths: expected a list of 3 cable lengths, got '7.5'"},
+        {"wrong type: a map for a number", variant(9, "  tension_max: {a: 1}"), "bad.yaml:9: search.tension_max: expected a number, got a map"},
+        {"wrong type: a word for a number", variant(13, "  epsilon: small"), "bad.yaml:13: solver.epsilon: expected a number, got 'small'"},
+        {"quoted number", variant(13, "  epsilon: \"1e-3\""), "bad.yaml:13: solver.epsilon: expected a number, got the string '1e-3' (remove the quotes)"},
+        {"wrong type: bool", variant(15, "  shaving: maybe"), "bad.yaml:15: solver.shaving: expected true or false, got 'maybe'"},
+        {"empty value", variant(5, "  load:"), "bad.yaml:5: robot.load: expected a point [x, y, z] of 3 numbers, got nothing"},
+        {"wrong list length", variant(2, "  base: [[0, 0, 0], [10, 0, 0]]"),
+         "bad.yaml:2: robot.base: expected a list of 3 points [[x, y, z], [x, y, z], [x, y, z]], got a list of 2 items"},
+        {"wrong point length", variant(4, "  center_of_mass: [0.7, 0.7]"),
+         "bad.yaml:4: robot.center_of_mass: expected a point [x, y, z] of 3 numbers, got a list of 2 items"},
+        {"wrong length of a point in a list", variant(2, "  base: [[0, 0], [10, 0, 0], [0, 12, 0]]"),
+         "bad.yaml:2: robot.base[0]: expected a point [x, y, z] of 3 numbers, got a list of 2 items"},
+        {"negative cable length", variant(7, "  lengths: [7.5, -10.0, 9.5]"), "bad.yaml:7: cables.lengths[1]: must be > 0, got '-10.0'"},
+        {"zero epsilon", variant(13, "  epsilon: 0"), "bad.yaml:13: solver.epsilon: must be > 0, got '0'"},
+        {"domain lo > hi", variant(10, "  domain: {x1: [7.5, -7.5]}"),
+         "bad.yaml:10: search.domain.x1: the lower bound 7.5 is above the upper bound -7.5"},
+        {"domain of one number", variant(10, "  domain: {y2: [1]}"), "bad.yaml:10: search.domain.y2: expected a range [lo, hi] of 2 numbers, got a list of 1 item"},
+        {"negative tension bound", variant(10, "  domain: {tau1: [-1, 2]}"), "bad.yaml:10: search.domain.tau1: a cable tension cannot be negative"},
+        {"non-finite number", variant(9, "  tension_max: .inf"), "bad.yaml:9: search.tension_max: expected a finite number, got '.inf'"},
+        {"NaN in a point", variant(5, "  load: [0, 0, .nan]"), "bad.yaml:5: robot.load[2]: expected a finite number, got '.nan'"},
+        {"number out of range", variant(7, "  lengths: [7.5, 1e999, 9.5]"), "bad.yaml:7: cables.lengths[1]: the number '1e999' is out of the range of a double"},
+        {"bad bisector", variant(16, "  bisector: smaer"),
+         "bad.yaml:16: solver.bisector: unknown bisector 'smaer' (did you mean smear?); valid: largest_first, smear"},
+        {"formulation not implemented", variant(12, "  formulation: R2"),
+         "bad.yaml:12: solver.formulation: formulation R2 is not implemented yet"},
+        {"unknown formulation", variant(12, "  formulation: R4"), "bad.yaml:12: solver.formulation: unknown formulation 'R4'"},
+        {"non-integer max_boxes", variant(18, "  max_boxes: 1.5"), "bad.yaml:18: solver.max_boxes: expected a whole number >= 1, got '1.5'"},
+        {"negative max_time", variant(17, "  max_time: -5"), "bad.yaml:17: solver.max_time: must be > 0, got '-5'"},
+        {"duplicate key", variant(14, "  epsilon: 1.0e-2"), "bad.yaml:14: solver.epsilon: duplicate key"},
+        {"collinear base points", variant(2, "  base: [[0, 0, 0], [1, 0, 0], [2, 0, 0]]"),
+         "bad.yaml:2: robot.base: base points are collinear"},
+        {"zero load", variant(5, "  load: [0, 0, 0]"), "bad.yaml:5: robot.load: load must be a non-zero force vector"},
+        {"a section that is not a map", joined({kValid.begin(), kValid.begin() + 7}) + "search: [1, 2]\n", "bad.yaml:8: search: expected a map with keys tension_max, domain, got a list of 2 items"},
+        {"YAML syntax error", variant(7, "  lengths: [7.5, 10.0, 9.5"), "bad.yaml:8: YAML syntax error: end of sequence flow not found"},
+        {"tab indentation", variant(7, "\tlengths: [7.5, 10.0, 9.5]"), "bad.yaml:7: YAML syntax error"},
+        {"empty file", "", "bad.yaml:1: top level: the file is empty"},
+        {"a list at the top", "- 1\n- 2\n", "bad.yaml:1: top level: expected a map with keys robot, cables, search, solver, got a list of 2 items"},
+        {"two documents", joined(kValid) + "---\n" + joined(kValid), "bad.yaml:1: top level: the file holds 2 YAML documents"},
+    };
+    for (const Case& c : cases) {
+        INFO(c.what);
+        const std::string message = error_of(dir, c.text);
+        INFO("message: " << message);
+        CHECK(message.find(c.expected) != std::string::npos);
+        CHECK(message.rfind(dir.path().string() + "/bad.yaml:", 0) == 0);
+    }
+}
+
+TEST_CASE("a missing or unreadable file is a ConfigError naming it", "[io][config]") {
+    TempDir dir;
+    try {
+        load_config(dir.path() / "nothing.yaml");
+        FAIL("no error");
+    } catch (const ConfigError& e) {
+        CHECK(std::string(e.what()) == (dir.path() / "nothing.yaml").string() + ": cannot read the config file: no such file");
+    }
+    try {
+        load_config(dir.path());
+        FAIL("no error");
+    } catch (const ConfigError& e) {
+        CHECK(std::string(e.what()).find("it is a directory") != std::string::npos);
+    }
+}
