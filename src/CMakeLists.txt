@@ -49,5 +49,5 @@ add_executable(cdpr-dgp
   app/solve_command.cpp
   app/terminal_table.cpp
 )
-target_link_libraries(cdpr-dgp PRIVATE cdpr_core yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(cdpr-dgp PRIVATE cdpr_parallel yaml-cpp nlohmann_json::nlohmann_json)
 set_target_properties(cdpr-dgp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

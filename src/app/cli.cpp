@@ -1,5 +1,7 @@
 #include "cli.hpp"
 
+#include <cstdlib>
+
 namespace cdpr::app {
 
 const char* help_text() {
@@ -7,7 +9,8 @@ const char* help_text() {
 found by interval branch-and-contract, each enclosed in a small box and certified where possible.
 
 Usage:
-  cdpr-dgp solve CONFIG.yaml [--out DIR] [--quiet]
+  cdpr-dgp solve CONFIG.yaml [--out DIR] [--quiet] [--bisections-per-job N]
+  mpirun -np K cdpr-dgp solve CONFIG.yaml ...   (rank 0: master, ranks 1..K-1: workers)
   cdpr-dgp check CONFIG.yaml
   cdpr-dgp --help | --version
 
@@ -23,6 +26,9 @@ Options:
                       An existing DIR is replaced only if it holds an earlier run's summary.json
                       or is empty.
   -q, --quiet         solve: print nothing but errors (no table, no progress line).
+  --bisections-per-job N
+                      solve under mpirun: each job a worker runs is N bisections of one box
+                      (overrides parallel.bisections_per_job; default 1000).
   -h, --help          Show this help and exit.
   -V, --version       Show the version, git commit, compiler and build type, and exit.
 
@@ -62,6 +68,15 @@ CliArgs parse_args(const std::vector<std::string>& args) {
             a.out = args[++i];
         } else if (s.rfind("--out=", 0) == 0) {
             a.out = s.substr(6);
+        } else if (s == "--bisections-per-job" || s.rfind("--bisections-per-job=", 0) == 0) {
+            std::string v;
+            if (s.size() > 20 && s[20] == '=') v = s.substr(21);
+            else if (i + 1 < args.size()) v = args[++i];
+            char* end = nullptr;
+            const unsigned long long n = v.empty() || v[0] == '-' ? 0 : std::strtoull(v.c_str(), &end, 10);
+            if (n == 0 || end == nullptr || *end != '\0')
+                throw UsageError("--bisections-per-job needs a whole number >= 1, got '" + v + "'");
+            a.bisections_per_job = n;
         } else {
             throw UsageError("unknown option '" + s + "'; try 'cdpr-dgp --help'");
         }
@@ -83,8 +98,9 @@ CliArgs parse_args(const std::vector<std::string>& args) {
     if (positional.size() > 2) throw UsageError(cmd + " takes one config file, got also '" + positional[2] + "'");
     a.config = positional[1];
     if (a.out && a.out->empty()) throw UsageError("--out needs a folder name");
-    if (a.command == Command::Check && (a.out || a.quiet))
-        throw UsageError(std::string(a.out ? "--out" : "--quiet") + " is an option of solve, not of check");
+    if (a.command == Command::Check && (a.out || a.quiet || a.bisections_per_job))
+        throw UsageError(std::string(a.out ? "--out" : a.quiet ? "--quiet" : "--bisections-per-job") +
+                         " is an option of solve, not of check");
     return a;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 // The command line of cdpr-dgp: parsing and the --help text.
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -20,6 +21,7 @@ struct CliArgs {
     std::filesystem::path config;
     std::optional<std::filesystem::path> out;  // solve: default results/<config name>/
     bool quiet = false;
+    std::optional<std::uint64_t> bisections_per_job;  // overrides parallel.bisections_per_job
 };
 
 // Throws UsageError on a bad command line.

@@ -3,13 +3,16 @@
 // io::OutputError for bad input (main turns them into one line on stderr and status 2).
 #include <string>
 
+#include <boost/mpi/communicator.hpp>
+
 #include "cdpr/io/config.hpp"
 #include "cdpr/model/dgp_problem.hpp"
 #include "cli.hpp"
 
 namespace cdpr::app {
 
-int run_solve(const CliArgs& args);
+// Under mpirun every rank calls it: rank 0 runs the master and writes the results.
+int run_solve(const CliArgs& args, const boost::mpi::communicator& world);
 int run_check(const CliArgs& args);
 
 // The problem of a config; DgpProblem's std::invalid_argument becomes a located ConfigError.

@@ -1,5 +1,7 @@
 // cdpr-dgp: the command line. Dispatches to the commands and turns every failure into one
 // line on stderr and an exit status (README "Exit status").
+#include <boost/mpi/communicator.hpp>
+#include <boost/mpi/environment.hpp>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -14,16 +16,22 @@
 
 int main(int argc, char** argv) {
     using namespace cdpr;
+    // With or without mpirun (a lone process is a one-rank world: the serial solver).
+    boost::mpi::environment env(argc, argv);
+    const boost::mpi::communicator world;
+    const bool root = world.rank() == 0;
     try {
         const app::CliArgs args = app::parse_args(std::vector<std::string>(argv + 1, argv + argc));
+        if (args.command == app::Command::Solve) return app::run_solve(args, world);
+        if (!root) return app::kComplete;  // help, version and check print once, from rank 0
         switch (args.command) {
             case app::Command::Help: std::cout << app::help_text(); return app::kComplete;
             case app::Command::Version: std::cout << io::version_line() << '\n'; return app::kComplete;
             case app::Command::Check: return app::run_check(args);
-            case app::Command::Solve: return app::run_solve(args);
+            case app::Command::Solve: break;
         }
     } catch (const app::UsageError& e) {
-        std::cerr << "cdpr-dgp: error: " << e.what() << '\n';
+        if (root) std::cerr << "cdpr-dgp: error: " << e.what() << '\n';
         return app::kBadInput;
     } catch (const io::ConfigError& e) {
         std::cerr << "cdpr-dgp: error: " << e.what() << '\n';

@@ -16,7 +16,8 @@ using detail::YamlField;
 
 namespace {
 
-const std::vector<std::string> kTopKeys = {"robot", "cables", "search", "solver"};
+const std::vector<std::string> kTopKeys = {"robot", "cables", "search", "solver", "parallel"};
+const std::vector<std::string> kParallelKeys = {"bisections_per_job", "boxes_per_worker"};
 const std::vector<std::string> kRobotKeys = {"base", "platform", "center_of_mass", "load"};
 const std::vector<std::string> kCablesKeys = {"lengths"};
 const std::vector<std::string> kSearchKeys = {"tension_max", "domain"};
@@ -133,6 +134,13 @@ void read_solver(const YamlField& solver, Config& c) {
     if (auto f = solver.optional("max_boxes")) c.limits.max_boxes = f->positive_integer();
 }
 
+void read_parallel(const YamlField& parallel, Config& c) {
+    if (parallel.is_null()) return;
+    parallel.expect_map(kParallelKeys);
+    if (auto f = parallel.optional("bisections_per_job")) c.parallel.bisections_per_job = f->positive_integer();
+    if (auto f = parallel.optional("boxes_per_worker")) c.parallel.boxes_per_worker = f->positive_integer();
+}
+
 // The key whose value model::validate complains about.
 std::string key_of_geometry_error(const std::string& message) {
     if (message.rfind("base", 0) == 0) return "robot.base";
@@ -169,6 +177,7 @@ Config load_config(const fs::path& file) {
     read_cables(top.required("cables"), c.spec.instance);
     if (auto f = top.optional("search")) read_search(*f, c.spec);
     if (auto f = top.optional("solver")) read_solver(*f, c);
+    if (auto f = top.optional("parallel")) read_parallel(*f, c);
 
     try {
         model::validate(c.spec.instance);

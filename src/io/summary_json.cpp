@@ -30,6 +30,24 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
                    {"requested", box_json(run.names, run.requested)}};
     if (run.status != "complete")
         j["pending"] = {{"boxes", run.pending_boxes}, {"file", "pending.csv"}, {"stopped_by", run.stopped_by}};
+    if (!run.ranks.empty()) {
+        nlohmann::ordered_json ranks = nlohmann::ordered_json::array();
+        for (const parallel::RankStats& r : run.ranks)
+            ranks.push_back({{"rank", r.rank},
+                             {"role", r.rank == 0 ? "master" : "worker"},
+                             {"jobs", r.jobs},
+                             {"boxes", r.boxes},
+                             {"busy_s", r.busy_s},
+                             {"idle_s", r.idle_s},
+                             {"cpu_s", r.cpu_s},
+                             {"messages_sent", r.messages_sent},
+                             {"bytes_sent", r.bytes_sent}});
+        j["parallel"] = {{"ranks_total", run.ranks.size()},
+                         {"bisections_per_job", run.parallel.bisections_per_job},
+                         {"boxes_per_worker", run.parallel.boxes_per_worker},
+                         {"master_s_per_job", run.master_s_per_job},
+                         {"ranks", ranks}};
+    }
     j["config"] = run.config;
     j["provenance"] = provenance;
     return j;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cdpr/model/dgp_problem.hpp"
+#include "cdpr/parallel/master_options.hpp"
 #include "cdpr/solve/search_options.hpp"
 #include "cdpr/solve/serial_driver.hpp"
 
@@ -26,6 +27,7 @@ struct Config {
     std::string formulation = "R1";
     solve::SearchOptions options;
     solve::Limits limits;
+    parallel::MasterOptions parallel;  // used when run with more than one MPI rank
     nlohmann::ordered_json as_read;   // the file's content, scalars typed (summary.json "config")
     std::map<std::string, int> lines; // key path ("search.domain.x1") -> line in the file (1-based)
 

@@ -1,7 +1,7 @@
 #pragma once
 // summary.json (schema 1): what was run, how it ended and how long it took. Top-level keys:
-// schema, status, counts, stats, time, domain, config, provenance, and pending (only when a
-// limit stopped the run).
+// schema, status, counts, stats, time, domain, config, provenance, pending (only when a limit
+// stopped the run) and parallel (only when more than one rank ran).
 #include <cstddef>
 #include <ostream>
 #include <string>
@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cdpr/interval/box.hpp"
+#include "cdpr/parallel/master_options.hpp"
+#include "cdpr/parallel/rank_stats.hpp"
 #include "cdpr/solve/search_stats.hpp"
 
 namespace cdpr::io {
@@ -27,6 +29,10 @@ struct RunSummary {
     nlohmann::ordered_json config;                   // the config as read
     std::size_t pending_boxes = 0;           // boxes left by a limit (written to pending.csv)
     std::string stopped_by;                  // the limit that stopped the run: max_time | max_boxes
+    // Distributed runs (more than one rank): one entry per rank, and the master's figures.
+    std::vector<parallel::RankStats> ranks;
+    parallel::MasterOptions parallel;
+    double master_s_per_job = 0.0;
 };
 
 // `provenance` is the object to store under "provenance" (see provenance.hpp).

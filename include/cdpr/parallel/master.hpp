@@ -7,16 +7,11 @@
 
 #include <boost/mpi/communicator.hpp>
 
+#include "cdpr/parallel/master_options.hpp"
 #include "cdpr/parallel/rank_stats.hpp"
 #include "cdpr/solve/serial_driver.hpp"
 
 namespace cdpr::parallel {
-
-struct MasterOptions {
-    std::uint64_t bisections_per_job = 100;
-    std::size_t boxes_per_worker = 2;   // the initial split feeds each worker this many boxes
-    int jobs_in_flight = 2;             // per worker: one running, one queued
-};
 
 struct ParallelResult {
     solve::DriveResult drive;           // solutions, pending boxes, summed stats, complete
