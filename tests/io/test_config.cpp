@@ -214,7 +214,7 @@ TEST_CASE("bad configs give one-line errors with file, line and key", "[io][conf
         {"YAML syntax error", variant(7, "  lengths: [7.5, 10.0, 9.5"), "bad.yaml:8: YAML syntax error: end of sequence flow not found"},
         {"tab indentation", variant(7, "\tlengths: [7.5, 10.0, 9.5]"), "bad.yaml:7: YAML syntax error"},
         {"empty file", "", "bad.yaml:1: top level: the file is empty"},
-        {"a list at the top", "- 1\n- 2\n", "bad.yaml:1: top level: expected a map with keys robot, cables, search, solver, got a list of 2 items"},
+        {"a list at the top", "- 1\n- 2\n", "bad.yaml:1: top level: expected a map with keys robot, cables, search, solver, parallel, got a list of 2 items"},
         {"two documents", joined(kValid) + "---\n" + joined(kValid), "bad.yaml:1: top level: the file holds 2 YAML documents"},
     };
     for (const Case& c : cases) {
