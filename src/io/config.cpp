@@ -21,8 +21,11 @@ const std::vector<std::string> kParallelKeys = {"bisections_per_job", "boxes_per
 const std::vector<std::string> kRobotKeys = {"base", "platform", "center_of_mass", "load"};
 const std::vector<std::string> kCablesKeys = {"lengths"};
 const std::vector<std::string> kSearchKeys = {"tension_max", "domain"};
-const std::vector<std::string> kSolverKeys = {"formulation", "epsilon",  "shaving_delta", "shaving",
-                                              "bisector",    "max_time", "max_boxes"};
+const std::vector<std::string> kSolverKeys = {"formulation",    "epsilon",       "shaving_delta",
+                                              "shaving",        "bisector",      "max_time",
+                                              "max_boxes",      "hc4_equations", "shaving_equations",
+                                              "redundant_equations", "hc4_ratio", "fixpoint_ratio",
+                                              "newton_iterations"};
 const std::vector<std::string> kFormulations = {"R1", "R2", "R3"};
 const std::vector<std::string> kBisectors = {"largest_first", "smear"};
 
@@ -129,6 +132,22 @@ void read_solver(const YamlField& solver, Config& c) {
             f->fail("unknown bisector '" + s + "'" + (near.empty() ? "" : " (did you mean " + near + "?)") +
                     "; valid: " + detail::join(kBisectors));
         }
+    }
+    if (auto f = solver.optional("hc4_equations")) c.spec.hc4_equations = f->strings("a list of equation names");
+    if (auto f = solver.optional("shaving_equations"))
+        c.spec.shaving_equations = f->strings("a list of equation names");
+    if (auto f = solver.optional("redundant_equations")) c.spec.redundant_equations = f->boolean();
+    auto ratio = [](const YamlField& f) {
+        const double r = f.positive_number();
+        if (!(r < 1.0)) f.fail("must be a number in (0, 1), got " + std::to_string(r));
+        return r;
+    };
+    if (auto f = solver.optional("hc4_ratio")) c.options.hc4_ratio = ratio(*f);
+    if (auto f = solver.optional("fixpoint_ratio")) c.options.fixpoint_ratio = ratio(*f);
+    if (auto f = solver.optional("newton_iterations")) {
+        const std::uint64_t n = f->positive_integer();
+        if (n > 100) f->fail("must be a whole number from 1 to 100, got " + std::to_string(n));
+        c.options.newton_iterations = static_cast<int>(n);
     }
     if (auto f = solver.optional("max_time")) c.limits.max_time_s = f->positive_number();
     if (auto f = solver.optional("max_boxes")) c.limits.max_boxes = f->positive_integer();

@@ -201,6 +201,13 @@ std::vector<YamlField> YamlField::items(std::size_t n, const char* what) const {
     return out;
 }
 
+std::vector<std::string> YamlField::strings(const char* what) const {
+    if (!node_.IsSequence() || node_.size() == 0) fail(std::string("expected ") + what + ", got " + describe());
+    std::vector<std::string> out;
+    for (const YamlField& item : items(node_.size(), what)) out.push_back(item.string());
+    return out;
+}
+
 std::vector<double> YamlField::numbers(std::size_t n, const char* what) const {
     std::vector<double> out;
     for (const YamlField& item : items(n, what)) out.push_back(item.number());

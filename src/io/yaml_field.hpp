@@ -42,6 +42,8 @@ public:
     std::vector<double> numbers(std::size_t n, const char* what) const;
     // A list of exactly n items.
     std::vector<YamlField> items(std::size_t n, const char* what) const;
+    // A non-empty list of names, any length.
+    std::vector<std::string> strings(const char* what) const;
 
 private:
     YamlField(YAML::Node node, std::string path, int line, std::shared_ptr<const std::string> file,

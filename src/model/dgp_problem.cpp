@@ -1,5 +1,6 @@
 #include "cdpr/model/dgp_problem.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "cdpr/model/formulation_r1.hpp"
@@ -25,6 +26,23 @@ std::array<Interval, 3> sphere_box(const Vec3& a, double rho) {
     std::array<Interval, 3> b;
     for (int k = 0; k < 3; ++k) b[k] = {interval::down(a(k) - rho), interval::up(a(k) + rho)};
     return b;
+}
+
+// Equation names to tape indices; the message names the config key, for the line number.
+std::vector<int> equation_indices(const std::vector<std::string>& wanted, bool redundant, const char* key) {
+    const std::vector<std::string> names = r1_equation_names(redundant);
+    std::vector<int> out;
+    for (const std::string& w : wanted) {
+        const auto it = std::find(names.begin(), names.end(), w);
+        if (it == names.end()) {
+            std::string valid;
+            for (const std::string& n : names) valid += (valid.empty() ? "" : " ") + n;
+            throw std::invalid_argument(std::string(key) + ": unknown equation '" + w + "'; valid: " + valid +
+                                        (redundant ? "" : " (axis23 axis13 axis12 need solver.redundant_equations: true)"));
+        }
+        out.push_back(static_cast<int>(it - names.begin()));
+    }
+    return out;
 }
 
 }  // namespace
@@ -57,7 +75,10 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
         if (requested_[i].is_empty() || canonical[i].is_empty())
             throw std::invalid_argument(std::string("search.domain.") + kUnknownNames[i] +
                                         ": the bounds leave nothing to search (lower > upper, or outside the reach of the cable)");
-    system_ = build_r1(robot_, canonical);
+    system_ = build_r1(robot_, canonical, spec.redundant_equations);
+    system_.hc4_equations = equation_indices(spec.hc4_equations, spec.redundant_equations, "solver.hc4_equations");
+    system_.shaving_equations =
+        equation_indices(spec.shaving_equations, spec.redundant_equations, "solver.shaving_equations");
     system_.box_filter = [robot = robot_](Box& b) { return contract_tensions(robot, b); };
 }
 

@@ -117,6 +117,12 @@ solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain,
     return s;
 }
 
+std::vector<std::string> r1_equation_names(bool redundant) {
+    std::vector<std::string> names = {"5a", "5b", "5c", "6a", "6b", "6c", "10a", "10b", "10c", "10d", "10e", "10f"};
+    if (redundant) names.insert(names.end(), {"axis23", "axis13", "axis12"});
+    return names;
+}
+
 std::array<double, 12> r1_residuals(const CanonicalRobot& robot, const double* y) {
     return r1_equations<double>(robot, y, [](double c) { return c; });
 }

@@ -226,6 +226,53 @@ TEST_CASE("bad configs give one-line errors with file, line and key", "[io][conf
     }
 }
 
+TEST_CASE("contractor and parallel options load, and bad ones are located", "[io][config]") {
+    TempDir dir;
+    std::vector<std::string> lines(kValid.begin(), kValid.end());
+    lines.insert(lines.end(), {"  hc4_equations: [5a, 5b, 5c, 6a, 6b, 6c, 10a, 10b, 10c, 10f, axis12]",  // 19
+                               "  shaving_equations: [5a, 6b]",                                         // 20
+                               "  redundant_equations: true",                                           // 21
+                               "  hc4_ratio: 0.2",                                                      // 22
+                               "  fixpoint_ratio: 0.4",                                                 // 23
+                               "  newton_iterations: 3",                                                // 24
+                               "parallel:",                                                             // 25
+                               "  bisections_per_job: 250",                                             // 26
+                               "  boxes_per_worker: 4"});                                               // 27
+    const Config c = load_config(dir.write("opts.yaml", joined(lines)));
+    CHECK(c.spec.hc4_equations.size() == 11);
+    CHECK(c.spec.redundant_equations);
+    CHECK(c.options.hc4_ratio == 0.2);
+    CHECK(c.options.fixpoint_ratio == 0.4);
+    CHECK(c.options.newton_iterations == 3);
+    CHECK(c.parallel.bisections_per_job == 250);
+    CHECK(c.parallel.boxes_per_worker == 4);
+    const cdpr::model::DgpProblem p(c.spec);
+    CHECK(p.system().tape.num_equations() == 15);
+    CHECK(p.system().hc4_equations == std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 11, 14});
+    CHECK(p.system().shaving_equations == std::vector<int>{0, 4});
+
+    // An unknown equation name is found when the problem is built; its line comes from locate().
+    lines[20] = "  redundant_equations: false";
+    const Config bad = load_config(dir.write("opts2.yaml", joined(lines)));
+    try {
+        cdpr::model::DgpProblem q(bad.spec);
+        FAIL("accepted axis12 without redundant equations");
+    } catch (const std::invalid_argument& e) {
+        const std::string located = bad.locate(e.what());
+        CHECK(located.find("opts2.yaml:19: solver.hc4_equations: unknown equation 'axis12'") != std::string::npos);
+    }
+    lines[21] = "  hc4_ratio: 1.5";
+    CHECK(error_of(dir, joined(lines)).find("bad.yaml:22: solver.hc4_ratio: must be a number in (0, 1)") != std::string::npos);
+    lines[21] = "  hc4_ratio: 0.2";
+    lines[18] = "  hc4_equations: []";
+    CHECK(error_of(dir, joined(lines)).find("bad.yaml:19: solver.hc4_equations: expected a list of equation names") != std::string::npos);
+    lines[18] = "  hc4_equations: [5a]";
+    lines[25] = "  bisections_per_job: 0";
+    CHECK(error_of(dir, joined(lines)).find("bad.yaml:26: parallel.bisections_per_job:") != std::string::npos);
+    lines[25] = "  bisection_per_job: 10";
+    CHECK(error_of(dir, joined(lines)).find("bad.yaml:26: parallel.bisection_per_job: unknown key (did you mean 'bisections_per_job'?)") != std::string::npos);
+}
+
 TEST_CASE("a missing or unreadable file is a ConfigError naming it", "[io][config]") {
     TempDir dir;
     try {

@@ -5,6 +5,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cdpr/model/canonical_robot.hpp"
 #include "cdpr/solve/solution.hpp"
@@ -20,6 +21,9 @@ struct ProblemSpec {
     std::optional<double> tension_max;  // default 2 |load|
     // Bounds of any unknown in the input frame (pose) or in N (tensions), by index in kUnknownNames.
     std::array<std::optional<interval::Interval>, kUnknowns> domain;
+    // Which equations HC4 (2B) and 3B shaving use, by name (r1_equation_names); empty: all.
+    std::vector<std::string> hc4_equations, shaving_equations;
+    bool redundant_equations = false;  // add the three moment-axis equations (HC4 only)
 };
 
 // A solution in the input frame.

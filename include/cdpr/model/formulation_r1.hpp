@@ -5,6 +5,9 @@
 #include "cdpr/model/canonical_robot.hpp"
 #include "cdpr/solve/system.hpp"
 
+#include <string>
+#include <vector>
+
 namespace cdpr::model {
 
 inline constexpr int kR1Unknowns = 12;
@@ -13,6 +16,10 @@ inline constexpr int kR1Unknowns = 12;
 // with `redundant`, three more (moments about the axes b2b3, b1b3, b1b2, each isolating one
 // tension) that HC4 uses and Newton does not.
 solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain, bool redundant = false);
+
+// The names of the equations of build_r1, in tape order: 5a 5b 5c 6a 6b 6c 10a .. 10f, then, with
+// `redundant`, axis23 axis13 axis12 (the moment about the axis through B2 B3, B1 B3, B1 B2).
+std::vector<std::string> r1_equation_names(bool redundant);
 
 // The 12 R1 residuals at a canonical-frame point (x1..z3, tau1..tau3), in double.
 std::array<double, 12> r1_residuals(const CanonicalRobot& robot, const double* y);
