@@ -5,3 +5,6 @@ target_link_libraries(bench_rounding PRIVATE cdpr_core)
 add_executable(bench_solve bench_solve.cpp)
 target_link_libraries(bench_solve PRIVATE cdpr_core)
 target_compile_definitions(bench_solve PRIVATE CDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_wait_latency bench_wait_latency.cpp)
+target_link_libraries(bench_wait_latency PRIVATE cdpr_parallel)
