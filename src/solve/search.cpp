@@ -47,8 +47,7 @@ bool Search::contract(Box& box, SearchStats& stats, bool& unique) {
         const bool feasible = hc4_.contract(box, w_, hc4_rounds);
         stats.contractions += hc4_rounds;
         if (!feasible) return false;
-        const int newton_iterations = box.max_width() <= options_.newton_width ? options_.newton_iterations : 0;
-        for (int it = 0; it < newton_iterations; ++it) {
+        for (int it = 0; it < options_.newton_iterations; ++it) {
             const double s = size_of(box);
             ++stats.newton_steps;
             ++stats.contractions;
@@ -84,18 +83,19 @@ Solution Search::certify(const Box& box, SearchStats& stats) {
     e.midpoint(s.point);
     s.residual = newton_polish(system_->tape, e, s.point, w_);
 
-    // Inflation: grow a box around the point while Krawczyk still proves uniqueness in it.
-    Box unique = box;
+    // Inflation: grow a box around the point while Krawczyk still proves uniqueness in it. The
+    // unique region is one box so proved (the box itself or the widest trial), never a hull of
+    // several: a hull of two unique boxes may hold other solutions.
+    s.unique_region = box;
     double r = std::max(4.0 * e.max_width(), 1e-9);
     for (int it = 0; it < 12; ++it, r *= 4.0) {
         Box trial(e.size());
         for (std::size_t i = 0; i < e.size(); ++i)
             trial[i] = interval::hull(Interval(s.point[i] - r, s.point[i] + r), e[i]);
         if (!newton_.proves_unique(trial, w_)) break;
-        unique = interval::hull(unique, trial);
-        if (unique.max_width() > 0.1) break;  // large enough to catch the neighbouring boxes
+        if (trial.max_width() > s.unique_region.max_width()) s.unique_region = trial;
+        if (trial.max_width() > 0.1) break;  // large enough to catch the neighbouring boxes
     }
-    s.unique_region = unique;
     return s;
 }
 

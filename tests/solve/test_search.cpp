@@ -133,3 +133,25 @@ TEST_CASE("the serial driver stops at a box limit and keeps the unexplored boxes
     CHECK(rest.complete);
     CHECK(rest.solutions.size() + r.solutions.size() == 2);
 }
+
+TEST_CASE("a certified solution's unique region holds that solution only", "[solve]") {
+    // x^2 + y^2 = 1, x y = 1/4: four solutions close enough that a careless unique region
+    // (say, a hull of two proved boxes) could swallow a neighbour.
+    expr::Graph g;
+    const auto x = expr::variable(g, 0), y = expr::variable(g, 1);
+    solve::System s;
+    s.tape = expr::Tape(g, {sqr(x) + sqr(y) - 1.0, x * y - 0.25}, 2);
+    s.domain = Box(2);
+    s.domain[0] = {-3.0, 3.0};
+    s.domain[1] = {-3.0, 3.0};
+    solve::Search search(s, {});
+    const auto all = search.run(s.domain);
+    REQUIRE(all.solutions.size() == 4);
+    for (const auto& sol : all.solutions) {
+        REQUIRE(sol.status == solve::SolutionStatus::Certified);
+        CHECK(sol.enclosure.subset_of(sol.unique_region));
+        solve::Search inner(s, {});
+        const auto r = inner.run(sol.unique_region);
+        CHECK(r.solutions.size() == 1);
+    }
+}

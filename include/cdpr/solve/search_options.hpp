@@ -15,7 +15,6 @@ struct SearchOptions {
     double hc4_ratio = 0.1;         // repeat HC4 while some variable shrinks by more than this
     double fixpoint_ratio = 0.5;    // repeat HC4 -> Newton while the box shrinks below this
     int newton_iterations = 8;      // at most this many Krawczyk steps per round
-    double newton_width = 1e300;    // try Krawczyk only on boxes at most this wide (all variables)
     Bisector bisector = Bisector::LargestFirst;
 };
 
