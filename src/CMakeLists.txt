@@ -6,7 +6,9 @@ add_library(cdpr_core
   model/canonical_robot.cpp
   model/dgp_problem.cpp
   model/formulation_r1.cpp
+  model/platform_pose.cpp
   model/robot.cpp
+  model/stability.cpp
   model/tension_filter.cpp
   solve/bisector.cpp
   solve/hc4_contractor.cpp

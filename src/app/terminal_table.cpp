@@ -14,7 +14,7 @@ void print_solution_table(std::ostream& out, const std::vector<model::ReportedSo
         std::snprintf(buf, sizeof buf, " %8s", n);
         line += buf;
     }
-    std::snprintf(buf, sizeof buf, " %8s %8s", "width", "residual");
+    std::snprintf(buf, sizeof buf, " %8s %8s  %-9s %9s", "width", "residual", "stability", "eig1");
     out << line << buf << '\n';
     for (std::size_t k = 0; k < solutions.size(); ++k) {
         const model::ReportedSolution& s = solutions[k];
@@ -24,7 +24,8 @@ void print_solution_table(std::ostream& out, const std::vector<model::ReportedSo
             std::snprintf(buf, sizeof buf, " %8.4f", v);
             line += buf;
         }
-        std::snprintf(buf, sizeof buf, " %8.1e %8.1e", s.width, s.residual);
+        std::snprintf(buf, sizeof buf, " %8.1e %8.1e  %-9s %9.2e", s.width, s.residual, model::to_string(s.stability),
+                      s.eigenvalues[0]);
         out << line << buf << '\n';
     }
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The solutions as a table for the terminal: id, status, the 12 coordinates to 4 decimals,
-// width and residual.
+// width, residual, stability and the smallest eigenvalue of the reduced Hessian (N/m).
 #include <ostream>
 #include <vector>
 

@@ -25,6 +25,7 @@ std::string solutions_csv_header() {
     for (const char* n : model::kUnknownNames) h += std::string(",") + n;
     h += ",status,width,residual";
     for (const char* n : model::kUnknownNames) h += std::string(",") + n + "_lo," + n + "_hi";
+    h += ",stability,eig1,eig2,eig3,roll,pitch,yaw,gx,gy,gz";
     return h;
 }
 
@@ -37,6 +38,10 @@ void write_solutions_csv(std::ostream& out, std::vector<model::ReportedSolution>
         for (double v : s.point) out << ',' << csv_number(v);
         out << ',' << solve::to_string(s.status) << ',' << csv_number(s.width) << ',' << csv_number(s.residual);
         for (const interval::Interval& e : s.enclosure) out << ',' << csv_number(e.lo()) << ',' << csv_number(e.hi());
+        out << ',' << model::to_string(s.stability);
+        for (double v : s.eigenvalues) out << ',' << csv_number(v);
+        for (double v : s.roll_pitch_yaw_deg) out << ',' << csv_number(v);
+        for (int c = 0; c < 3; ++c) out << ',' << csv_number(s.center_of_mass(c));
         out << '\n';
     }
 }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "cdpr/model/formulation_r1.hpp"
+#include "cdpr/model/platform_pose.hpp"
 #include "cdpr/model/tension_filter.hpp"
 
 namespace cdpr::model {
@@ -109,6 +110,19 @@ std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) con
                                 : !interval::intersect(requested_[i], r.enclosure[i]).is_empty();
         if (!inside) return std::nullopt;
     }
+
+    // Stability (canonical frame: a rigid motion of the input one, it changes nothing), the
+    // platform's orientation and G (input frame).
+    const StabilityAnalysis st = analyse_stability(robot_, s.point.data());
+    r.stability = st.status;
+    r.eigenvalues = st.eigenvalues;
+    std::array<Vec3, 3> b;
+    for (int i = 0; i < 3; ++i) b[i] = Vec3(r.point[3 * i], r.point[3 * i + 1], r.point[3 * i + 2]);
+    const Vec3 rpy = roll_pitch_yaw(platform_rotation(spec_.instance.robot.platform, b)) * kDegreesPerRadian;
+    for (int k = 0; k < 3; ++k) r.roll_pitch_yaw_deg[k] = rpy(k);
+    const Vec3 g = robot_.center_of_mass(Vec3(s.point[0], s.point[1], s.point[2]), Vec3(s.point[3], s.point[4], s.point[5]),
+                                         Vec3(s.point[6], s.point[7], s.point[8]));
+    r.center_of_mass = frame_.to_input(g);
     return r;
 }
 

@@ -17,3 +17,41 @@ add_test(NAME "e2e: limit and replace" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e
 set_tests_properties("e2e: example1" PROPERTIES TIMEOUT 900)
 add_test(NAME "e2e: solutions checker" COMMAND ${Python3_EXECUTABLE} ${_e2e}/test_check_solutions.py
          ${_e2e}/expected_example1.txt)
+
+# MPI end-to-end tests: the binary under mpirun, through scripts/mpirun-cdpr (which sets
+# --allow-run-as-root, --oversubscribe and --bind-to none for this machine). Each run is killed,
+# process group and session, when it exceeds its time-out.
+find_program(CDPR_MPIRUN mpirun)
+if(NOT CDPR_MPIRUN)
+  message(WARNING "mpirun not found: the MPI end-to-end tests are not registered")
+else()
+  set(_launcher ${PROJECT_SOURCE_DIR}/scripts/mpirun-cdpr)
+  set(_ex1 ${PROJECT_SOURCE_DIR}/configs/example1.yaml)
+  set(_ex2 ${PROJECT_SOURCE_DIR}/configs/example2.yaml)
+  # Example 2: K ranks x N bisections per job (N = 1 and 10 only with K = 3, they are the slow ones).
+  foreach(_runs "1:100;1:1000" "2:100;2:1000" "3:1;3:10;3:100;3:1000" "4:100;4:1000")
+    string(REGEX MATCH "^[0-9]+" _k "${_runs}")
+    add_test(NAME "e2e mpi: example2 K=${_k} same as serial"
+             COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_mpi_determinism.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${_ex2} ${_runs})
+  endforeach()
+  add_test(NAME "e2e mpi: example1 K=3 same as serial"
+           COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_mpi_determinism.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${_ex1}
+                   --certified 6 3:1000)
+  add_test(NAME "e2e mpi: bad input"
+           COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_mpi_bad_input.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${PROJECT_SOURCE_DIR})
+  add_test(NAME "e2e mpi: summary parallel section"
+           COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_mpi_summary.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${_ex2})
+  set_tests_properties("e2e mpi: example1 K=3 same as serial" PROPERTIES TIMEOUT 900)
+  # A network of workstations: two network namespaces joined by a veth pair, Open MPI over TCP,
+  # the master on one "host", the workers on the other. Needs root (CAP_NET_ADMIN); skipped
+  # (exit status 77) where namespaces cannot be made.
+  add_test(NAME "e2e mpi: two hosts over TCP (network namespaces)"
+           COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_netns.py $<TARGET_FILE:cdpr-dgp> ${_ex2})
+  set_tests_properties("e2e mpi: two hosts over TCP (network namespaces)" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
+
+# scripts/plot_poses on a solved Example 2 (skipped, exit 77, when its Python environment
+# cannot be set up: no venv module or no network for pip on first use).
+add_test(NAME "e2e: plot poses"
+         COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_plot_poses.py $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
+set_tests_properties("e2e: plot poses" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1500)

@@ -24,6 +24,10 @@ model::ReportedSolution solution(double first, double second, solve::SolutionSta
     }
     s.width = 2e-9;
     s.residual = 1.25e-15;
+    s.stability = first > 0 ? model::Stability::Stable : model::Stability::Unstable;
+    s.eigenvalues = {first, 0.5, 0.75};
+    s.roll_pitch_yaw_deg = {10.0, -20.0, 30.0};
+    s.center_of_mass = model::Vec3(1.0 / 7.0, 2.0, 3.0);
     return s;
 }
 
@@ -41,7 +45,8 @@ TEST_CASE("solutions.csv has the exact header", "[io][writers]") {
     CHECK(io::solutions_csv_header() ==
           "id,x1,y1,z1,x2,y2,z2,x3,y3,z3,tau1,tau2,tau3,status,width,residual,"
           "x1_lo,x1_hi,y1_lo,y1_hi,z1_lo,z1_hi,x2_lo,x2_hi,y2_lo,y2_hi,z2_lo,z2_hi,"
-          "x3_lo,x3_hi,y3_lo,y3_hi,z3_lo,z3_hi,tau1_lo,tau1_hi,tau2_lo,tau2_hi,tau3_lo,tau3_hi");
+          "x3_lo,x3_hi,y3_lo,y3_hi,z3_lo,z3_hi,tau1_lo,tau1_hi,tau2_lo,tau2_hi,tau3_lo,tau3_hi,"
+          "stability,eig1,eig2,eig3,roll,pitch,yaw,gx,gy,gz");
     std::ostringstream out;
     io::write_solutions_csv(out, {});
     CHECK(out.str() == io::solutions_csv_header() + "\n");
@@ -59,7 +64,7 @@ TEST_CASE("solutions.csv rows are sorted by point, numbered from 1, and round-tr
     const std::vector<std::string> lines = split(out.str(), '\n');
     REQUIRE(lines.size() == 4);
     const std::size_t columns = split(lines[0], ',').size();
-    CHECK(columns == 1 + 12 + 3 + 24);
+    CHECK(columns == 1 + 12 + 3 + 24 + 10);
     std::vector<std::vector<std::string>> rows;
     for (std::size_t i = 1; i < lines.size(); ++i) {
         rows.push_back(split(lines[i], ','));
@@ -77,6 +82,13 @@ TEST_CASE("solutions.csv rows are sorted by point, numbered from 1, and round-tr
     CHECK(std::strtod(rows[0][15].c_str(), nullptr) == 1.25e-15);
     CHECK(std::strtod(rows[0][18].c_str(), nullptr) == in[2].enclosure[1].lo());
     CHECK(std::strtod(rows[0][39].c_str(), nullptr) == in[2].enclosure[11].hi());
+    CHECK(rows[0][40] == "unstable");
+    CHECK(rows[2][40] == "stable");
+    CHECK(std::strtod(rows[0][41].c_str(), nullptr) == -1.0);
+    CHECK(std::strtod(rows[0][43].c_str(), nullptr) == 0.75);
+    CHECK(std::strtod(rows[0][45].c_str(), nullptr) == -20.0);
+    CHECK(std::strtod(rows[0][47].c_str(), nullptr) == 1.0 / 7.0);
+    CHECK(std::strtod(rows[0][49].c_str(), nullptr) == 3.0);
 
     io::sort_by_point(in);
     CHECK(in[0].point[1] == third);

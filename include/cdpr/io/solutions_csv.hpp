@@ -1,7 +1,9 @@
 #pragma once
 // solutions.csv: one row per solution in the input frame, sorted lexicographically by point
 // (x1, y1, ..., tau3), ids from 1, numbers with 17 significant digits (they read back exactly).
-// Columns: id, the 12 coordinates, status, width, residual, then lo and hi of each coordinate.
+// Columns: id, the 12 coordinates, status, width, residual, then lo and hi of each coordinate,
+// then stability, eig1..eig3 (reduced Hessian, N/m), roll, pitch, yaw (degrees, about the base
+// frame's axes) and gx, gy, gz (G in the input frame, m). New columns are appended, never inserted.
 #include <ostream>
 #include <string>
 #include <vector>

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cdpr/model/canonical_robot.hpp"
+#include "cdpr/model/stability.hpp"
 #include "cdpr/solve/solution.hpp"
 #include "cdpr/solve/system.hpp"
 
@@ -33,6 +34,15 @@ struct ReportedSolution {
     std::array<interval::Interval, kUnknowns> enclosure;
     double width;                                    // largest width of the enclosure
     double residual;                                 // largest |f| of the R1 equations at the point
+    // Stability at the polished point and the eigenvalues of the reduced Hessian, ascending (N/m;
+    // see stability.hpp for the scaling and the tolerance).
+    Stability stability = Stability::Undecided;
+    std::array<double, 3> eigenvalues{};
+    // The platform's orientation, R with b_i = b_1 + R (B_i' - B_1') in the input frame, as
+    // roll, pitch, yaw about the base frame's axes in degrees (platform_pose.hpp), and the
+    // position of G in the input frame (m).
+    std::array<double, 3> roll_pitch_yaw_deg{};
+    Vec3 center_of_mass = Vec3::Zero();
 };
 
 class DgpProblem {

@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""End-to-end: summary.json of a distributed run (K=3: a master and 2 workers) has the parallel
+section, and its numbers add up: 3 ranks (0 master, 1 and 2 workers), the workers' boxes sum to
+stats.boxes minus the master's boxes, the workers' jobs sum to the master's, every job was
+answered by one message, both workers had work, and the times are sane.
+
+Usage: e2e_mpi_summary.py CDPR_DGP MPIRUN_CDPR CONFIG.yaml
+"""
+import json
+import os
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mpi_common import launcher_env, run_group  # noqa: E402
+
+K, N = 3, 100
+
+
+def main():
+    binary, launcher, config = sys.argv[1:4]
+    failures = []
+
+    def check(ok, message):
+        if not ok:
+            failures.append(message)
+
+    with tempfile.TemporaryDirectory(prefix="cdpr-e2e-mpi-summary-") as tmp:
+        out = os.path.join(tmp, "out")
+        r = run_group([launcher, "-np", str(K), "solve", config, "--out", out, "--quiet",
+                       "--bisections-per-job", str(N)], 300, env=launcher_env(binary))
+        if r.timed_out or r.returncode != 0:
+            print(f"FAIL: exit status {r.returncode} (timed out: {r.timed_out}), stderr: {r.stderr!r}")
+            sys.exit(1)
+        with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
+            s = json.load(f)
+    par = s.get("parallel")
+    if not isinstance(par, dict):
+        print(f"FAIL: no parallel section in summary.json: keys {sorted(s)}")
+        sys.exit(1)
+    print(json.dumps(par, indent=1))
+    for key in ["ranks_total", "bisections_per_job", "master_s_per_job", "ranks"]:
+        check(key in par, f"parallel.{key} missing")
+    ranks = par.get("ranks", [])
+    check(par.get("ranks_total") == K, f"ranks_total is {par.get('ranks_total')}, expected {K}")
+    check(par.get("bisections_per_job") == N, f"bisections_per_job is {par.get('bisections_per_job')}, expected {N}")
+    check(len(ranks) == K, f"{len(ranks)} entries in ranks, expected {K}")
+    if failures or len(ranks) != K:
+        ranks = ranks + [{}] * K
+    keys = ["rank", "role", "jobs", "boxes", "busy_s", "idle_s", "cpu_s", "messages_sent", "bytes_sent"]
+    for i, rk in enumerate(ranks[:K]):
+        missing = [k for k in keys if k not in rk]
+        check(not missing, f"ranks[{i}] lacks {missing}")
+        if missing:
+            continue
+        check(rk["rank"] == i, f"ranks[{i}].rank is {rk['rank']}")
+        check(rk["role"] == ("master" if i == 0 else "worker"), f"ranks[{i}].role is {rk['role']}")
+        for k in ["busy_s", "idle_s", "cpu_s"]:
+            check(isinstance(rk[k], (int, float)) and 0 <= rk[k] <= s["time"]["total_s"] + 1,
+                  f"ranks[{i}].{k} is {rk[k]}, total_s {s['time']['total_s']}")
+        if i > 0:
+            check(rk["jobs"] >= 1 and rk["boxes"] >= 1, f"worker {i} had no work: {rk}")
+            check(rk["messages_sent"] == rk["jobs"] + 1, f"worker {i}: {rk['messages_sent']} messages for {rk['jobs']} jobs (one result each, then its stats)")
+            check(rk["bytes_sent"] > 0, f"worker {i} sent no bytes")
+    if not failures:
+        master, workers = ranks[0], ranks[1:K]
+        boxes = s["stats"]["boxes"]
+        wsum = sum(w["boxes"] for w in workers)
+        check(wsum == boxes - master["boxes"],
+              f"workers' boxes sum to {wsum}, stats.boxes {boxes} - master's {master['boxes']} = {boxes - master['boxes']}")
+        check(0 < master["boxes"] < boxes, f"master's boxes {master['boxes']} of {boxes}")
+        jsum = sum(w["jobs"] for w in workers)
+        check(jsum == master["jobs"], f"workers ran {jsum} jobs, the master handled {master['jobs']}")
+        check(master["messages_sent"] == master["jobs"] + K - 1,
+              f"master sent {master['messages_sent']} messages for {master['jobs']} jobs and {K - 1} stops")
+        check(0 <= s["time"]["solve_s"] <= s["time"]["total_s"], f"time is {s['time']}")
+        check(s["status"] == "complete", f"status {s['status']}")
+    for f in failures:
+        print("FAIL: " + f)
+    if failures:
+        sys.exit(1)
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
