@@ -51,8 +51,12 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     int worst = status;
     if (world.size() > 1) boost::mpi::all_reduce(world, status, worst, boost::mpi::maximum<int>());
     if (worst != kComplete) {
-        if (master)
+        if (master) {
             std::cerr << "cdpr-dgp: error: " << (error.empty() ? "another rank could not load the config" : error) << '\n';
+            std::cerr.flush();
+        }
+        // mpirun aborts the job at the first non-zero exit: let rank 0's line out first.
+        if (world.size() > 1) world.barrier();
         return worst;
     }
     const io::Config& config = *loaded;

@@ -41,9 +41,14 @@ void run_worker(const mpi::communicator& comm, const solve::System& system, cons
         ++me.messages_sent;
         me.bytes_sent += archive.size();
     }
-    ++me.messages_sent;
     me.cpu_s = process_cpu_seconds() - cpu_at_start;
-    comm.send(0, kStats, me);
+    mpi::packed_oarchive archive(comm);
+    ++me.messages_sent;  // this last message included, bytes estimated from a first packing
+    archive << me;
+    me.bytes_sent += archive.size();
+    mpi::packed_oarchive final_archive(comm);
+    final_archive << me;
+    comm.send(0, kStats, final_archive);
 }
 
 }  // namespace cdpr::parallel
