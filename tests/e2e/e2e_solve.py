@@ -72,7 +72,7 @@ def main():
         if files != ["solutions.csv", "summary.json"]:
             fail(f"output files are {files}")
         table_rows = [l for l in run.stdout.splitlines()
-                      if len(l.split()) == 18 and l.split()[0].isdigit() and l.split()[1] in ("certified", "uncertain")]
+                      if len(l.split()) == 20 and l.split()[0].isdigit() and l.split()[1] in ("certified", "uncertain")]
         if len(table_rows) != n:
             fail(f"the terminal table has {len(table_rows)} rows, expected {n}")
         if f"{n} solutions ({n} certified, 0 uncertain)" not in run.stdout:
