@@ -58,7 +58,12 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::System& sy
         // Feed every worker up to its quota, taking boxes depth first.
         for (int w = 1; w <= workers && !stopping; ++w) {
             while (in_flight[w] < master.jobs_in_flight && !boxes.empty()) {
-                Job job{next_id++, boxes.back(), master.bisections_per_job};
+                // A short list starves the workers: then send short jobs, whose residual boxes
+                // come back soon and refill it.
+                const bool short_list = boxes.size() < static_cast<std::size_t>(workers * master.jobs_in_flight);
+                const std::uint64_t budget = short_list ? std::max<std::uint64_t>(1, master.bisections_per_job / 10)
+                                                        : master.bisections_per_job;
+                Job job{next_id++, boxes.back(), budget};
                 boxes.pop_back();
                 if (found.covers(job.box)) continue;
                 mpi::packed_oarchive archive(comm);
