@@ -40,6 +40,22 @@ Tape::Tape(const Graph& g, const std::vector<Expr>& equations, int num_vars) : n
         const_.push_back(n.op == Op::Const ? n.value : Interval(0.0));
         const_mid_.push_back(n.op == Op::Const ? n.value.mid() : 0.0);
     }
+    // A constant operand that is an exact double turns Add, Sub and Mul into AddC and MulC.
+    scalar_.assign(num_nodes(), 0.0);
+    auto exact = [&](int s) { return op_[s] == Op::Const && const_[s].lo() == const_[s].hi(); };
+    for (int i = 0; i < num_nodes(); ++i) {
+        const Op op = op_[i];
+        if (op != Op::Add && op != Op::Sub && op != Op::Mul) continue;
+        int keep = -1;
+        double c = 0.0;
+        if (exact(b_[i])) keep = a_[i], c = const_[b_[i]].lo();
+        else if (op != Op::Sub && exact(a_[i])) keep = b_[i], c = const_[a_[i]].lo();
+        if (keep < 0) continue;
+        op_[i] = op == Op::Mul ? Op::MulC : Op::AddC;
+        scalar_[i] = op == Op::Sub ? -c : c;  // x - c = x + (-c), exactly
+        a_[i] = keep;
+        b_[i] = -1;
+    }
     std::vector<char> in_cone(num_nodes());
     for (const Expr& e : equations) {
         roots_.push_back(slot[e.id()]);
@@ -108,6 +124,8 @@ Tape::Forward Tape::forward(int e, const Input& x, T* v) const {
                 v[i] = root(v[a_[i]]);
                 break;
             case Op::Neg: v[i] = -v[a_[i]]; break;
+            case Op::AddC: v[i] = v[a_[i]] + T(scalar_[i]); break;
+            case Op::MulC: v[i] = scalar_[i] * v[a_[i]]; break;
         }
     }
     return Forward::Ok;
@@ -150,6 +168,8 @@ bool Tape::revise(int e, Box& box, Workspace& w) const {
             case Op::Sqr: ok = interval::project_sqr(v[i], v[a_[i]]); break;
             case Op::Sqrt: ok = interval::project_sqrt(v[i], v[a_[i]]); break;
             case Op::Neg: ok = interval::project_neg(v[i], v[a_[i]]); break;
+            case Op::AddC: ok = interval::project_shift(v[i], v[a_[i]], scalar_[i]); break;
+            case Op::MulC: ok = interval::project_scale(v[i], v[a_[i]], scalar_[i]); break;
         }
         if (!ok) return false;
     }
@@ -160,7 +180,7 @@ namespace {
 // Reverse sweep of one cone: adj holds d root / d node on exit for every cone node.
 template <class T>
 void reverse(const std::vector<Op>& op, const std::vector<int>& a, const std::vector<int>& b,
-             const int* first, const int* last, const T* v, T* adj) {
+             const std::vector<double>& scalar, const int* first, const int* last, const T* v, T* adj) {
     for (const int* p = first; p != last; ++p) adj[*p] = T(0.0);
     adj[*(last - 1)] = T(1.0);
     for (const int* p = last; p != first;) {
@@ -179,6 +199,8 @@ void reverse(const std::vector<Op>& op, const std::vector<int>& a, const std::ve
             case Op::Sqr: adj[a[i]] += d * (T(2.0) * v[a[i]]); break;
             case Op::Sqrt: adj[a[i]] += d / (T(2.0) * v[i]); break;
             case Op::Neg: adj[a[i]] -= d; break;
+            case Op::AddC: adj[a[i]] += d; break;
+            case Op::MulC: adj[a[i]] += scalar[i] * d; break;
         }
     }
 }
@@ -197,7 +219,7 @@ void Tape::jacobian(const double* x, double* f, double* J, Workspace& w, int row
             continue;
         }
         f[e] = w.pv[roots_[e]];
-        reverse(op_, a_, b_, first, last, w.pv.data(), w.padj.data());
+        reverse(op_, a_, b_, scalar_, first, last, w.pv.data(), w.padj.data());
         for (const int* p = first; p != last; ++p)
             if (op_[*p] == Op::Var) J[e * n + a_[*p]] = w.padj[*p];
     }
@@ -216,7 +238,7 @@ bool Tape::jacobian(const Box& box, Interval* f, Interval* J, Workspace& w, int 
             continue;
         }
         f[e] = w.v[roots_[e]];
-        reverse(op_, a_, b_, first, last, w.v.data(), w.adj.data());
+        reverse(op_, a_, b_, scalar_, first, last, w.v.data(), w.adj.data());
         for (const int* p = first; p != last; ++p) {
             if (op_[*p] != Op::Var) continue;
             J[e * n + a_[*p]] = w.adj[*p];

@@ -75,7 +75,10 @@ TEST_CASE("unary projections keep every solution", "[projection]") {
     for (int i = 0; i < kCases; ++i) {
         Interval x = g.iv();
         const double p = g.in(x);
-        Interval a = x, b = x, c = x;
+        Interval a = x, b = x, c = x, d = x, e = x;
+        const double k = i % 5 == 0 ? 0.0 : g.num(3.0);
+        if (!ci::project_scale(g.around(k * p), d, k) || !d.contains(p)) ++lost;
+        if (!ci::project_shift(g.around(p + k), e, k) || !e.contains(p)) ++lost;
         if (!ci::project_sqr(g.around(p * p), a) || !a.contains(p)) ++lost;
         if (!ci::project_neg(g.around(-p), b) || !b.contains(p)) ++lost;
         if (p >= 0 && (!ci::project_sqrt(g.around(std::sqrt(p)), c) || !c.contains(p))) ++lost;
@@ -83,6 +86,15 @@ TEST_CASE("unary projections keep every solution", "[projection]") {
     REQUIRE(lost == 0);
 }
 TEST_CASE("projections detect infeasibility and contract", "[projection]") {
+    Interval s1(-10, 10);
+    REQUIRE(ci::project_scale(Interval(2, 4), s1, -2.0));  // -2 x in [2, 4]: x in [-2, -1]
+    CHECK(s1.lo() >= -2.0 - 1e-12);
+    CHECK(s1.hi() <= -1.0 + 1e-12);
+    Interval s2(-10, 10);
+    CHECK_FALSE(ci::project_scale(Interval(2, 4), s2, 0.0));
+    Interval s3(-10, 10);
+    REQUIRE(ci::project_shift(Interval(2, 4), s3, 3.0));
+    CHECK(s3.hi() <= 1.0 + 1e-12);
     Interval x(-3, 3);
     REQUIRE(ci::project_sqr(Interval(4, 9), x));  // x in [-3,-2] u [2,3]: hull is [-3,3]
     CHECK(x.lo() == -3.0);

@@ -13,7 +13,9 @@
 
 namespace cdpr::expr {
 
-enum class Op : std::uint8_t { Var, Const, Add, Sub, Mul, Div, Sqr, Sqrt, Neg };
+// AddC (x + c) and MulC (c * x) with an exact scalar c are made by the Tape, never by the Graph:
+// they spare the hot loops a constant operand's interval work.
+enum class Op : std::uint8_t { Var, Const, Add, Sub, Mul, Div, Sqr, Sqrt, Neg, AddC, MulC };
 
 struct Node {
     Op op;

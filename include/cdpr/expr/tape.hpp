@@ -59,6 +59,7 @@ private:
     std::vector<int> a_, b_;         // child slots (or variable index for Var)
     std::vector<interval::Interval> const_;
     std::vector<double> const_mid_;
+    std::vector<double> scalar_;     // c of AddC and MulC
     std::vector<int> roots_;
     std::vector<int> cone_begin_;    // cone of e: cone_[cone_begin_[e] .. cone_begin_[e+1])
     std::vector<int> cone_;

@@ -44,6 +44,14 @@ inline bool project_sqrt(const Interval& z, Interval& x) {
     if (zp.is_empty()) return false;
     return detail::narrow(x, intersect(sqr(zp), Interval(0.0, std::numeric_limits<double>::infinity())));
 }
+// z = x + c for an exact scalar c
+inline bool project_shift(const Interval& z, Interval& x, double c) { return detail::narrow(x, z - Interval(c)); }
+// z = c * x for an exact scalar c
+inline bool project_scale(const Interval& z, Interval& x, double c) {
+    if (c == 0.0) return z.contains_zero();
+    const double lo = z.lo() / c, hi = z.hi() / c;
+    return detail::narrow(x, c > 0.0 ? Interval(down(lo), up(hi)) : Interval(down(hi), up(lo)));
+}
 // z = -x
 inline bool project_neg(const Interval& z, Interval& x) { return detail::narrow(x, -z); }
 
