@@ -2,8 +2,10 @@
 
 #include "cdpr/interval/extended_division.hpp"
 
-#include <Eigen/Dense>
+#include <algorithm>
 #include <cfloat>
+#include <cmath>
+#include <utility>
 #include <stdexcept>
 
 namespace cdpr::solve {
@@ -13,8 +15,47 @@ using interval::Interval;
 using interval::kMaxDim;
 
 namespace {
-using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kMaxDim, kMaxDim>;
+using Square = double[kMaxDim][kMaxDim];
+
+// Gauss-Jordan inversion with partial pivoting, in place of a, into inv. False when a pivot is
+// below 1e-13 of the largest entry (numerically singular: the preconditioner would be useless).
+// Plain loops: for n <= 16 several times cheaper than Eigen's LU + inverse + rcond estimate.
+bool invert(Square& a, Square& inv, int n) {
+    double scale = 0.0;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            scale = std::max(scale, std::fabs(a[i][j]));
+            inv[i][j] = i == j ? 1.0 : 0.0;
+        }
+    if (!(scale > 0.0)) return false;
+    for (int c = 0; c < n; ++c) {
+        int p = c;
+        for (int r = c + 1; r < n; ++r)
+            if (std::fabs(a[r][c]) > std::fabs(a[p][c])) p = r;
+        if (!(std::fabs(a[p][c]) > 1e-13 * scale)) return false;
+        if (p != c)
+            for (int j = 0; j < n; ++j) {
+                std::swap(a[p][j], a[c][j]);
+                std::swap(inv[p][j], inv[c][j]);
+            }
+        const double d = 1.0 / a[c][c];
+        for (int j = 0; j < n; ++j) {
+            a[c][j] *= d;
+            inv[c][j] *= d;
+        }
+        for (int r = 0; r < n; ++r) {
+            if (r == c) continue;
+            const double f = a[r][c];
+            if (f == 0.0) continue;
+            for (int j = 0; j < n; ++j) {
+                a[r][j] -= f * a[c][j];
+                inv[r][j] -= f * inv[c][j];
+            }
+        }
+    }
+    return true;
 }
+}  // namespace
 
 Krawczyk::Krawczyk(const expr::Tape& tape, bool hansen_sengupta)
     : tape_(&tape), n_(tape.num_vars()), hansen_sengupta_(hansen_sengupta) {
@@ -28,12 +69,10 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
     if (!jacobian_valid_) return false;
 
     // C = mid(J)^-1 in double: any matrix is a valid preconditioner, so no rounding concern.
-    Matrix mid(n, n);
+    Square mid, C;
     for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) mid(i, j) = J_[i * n + j].mid();
-    Eigen::PartialPivLU<Matrix> lu(mid);
-    if (!(lu.rcond() > 1e-13)) return false;
-    const Matrix C = lu.inverse();
+        for (int j = 0; j < n; ++j) mid[i][j] = J_[i * n + j].mid();
+    if (!invert(mid, C, n)) return false;
 
     box.midpoint(m_);
     Box mbox(n);
@@ -72,7 +111,7 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
         }
     for (int i = 0; i < n; ++i)
         for (int k = 0; k < n; ++k) {
-            Ca[i][k] = std::fabs(C(i, k));
+            Ca[i][k] = std::fabs(C[i][k]);
             row_sum[i] += Ca[i][k];
         }
     const double g = (n + 4) * 0x1p-52, tiny = (2 * n + 4) * DBL_MIN;
@@ -82,7 +121,7 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
             // term (it is scaled by g ~ 2^-48, so its looseness does not matter).
             double P = 0.0, A = 0.0;
             for (int k = 0; k < n; ++k) {
-                P += C(i, k) * Jm[j][k];
+                P += C[i][k] * Jm[j][k];
                 A += Ca[i][k] * Jr[j][k];
             }
             const double B = row_sum[i] * col_max[j];
@@ -95,7 +134,7 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
         for (int k = 0; k < n; ++k) {
             const double fmid = fm_[k].mid();
             const double frad = interval::up(std::max(fm_[k].hi() - fmid, fmid - fm_[k].lo()));
-            cf += C(i, k) * fmid;
+            cf += C[i][k] * fmid;
             cfa += Ca[i][k] * std::fabs(fmid);
             cfr += Ca[i][k] * frad;
         }
