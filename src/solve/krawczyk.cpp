@@ -79,14 +79,20 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
     for (int i = 0; i < n; ++i) mbox[i] = Interval(m_[i]);
     for (int e = 0; e < n; ++e) fm_[e] = tape_->eval(e, mbox, w);
 
-    Interval d[kMaxDim];  // X - m
-    for (int j = 0; j < n; ++j) d[j] = box[j] - Interval(m_[j]);
+    // X - m lies in [-r_j, r_j] with r_j = mag(X_j - m_j) (m is the midpoint, so this loses
+    // nothing but rounding), and then A (X - m) ⊂ ±|A| r for any interval matrix A: the sums below
+    // are of non-negative doubles, bounded above by the factor (1 + g) (see below) plus `tiny`.
+    const double g = (n + 4) * 0x1p-52, tiny = (2 * n + 4) * DBL_MIN;
+    double r[kMaxDim];
+    for (int j = 0; j < n; ++j)
+        r[j] = interval::up(std::max(m_[j] - box[j].lo(), box[j].hi() - m_[j]));
 
-    // Mean-value form: 0 must lie in f(m) + J(X)(X - m) for every equation.
+    // Mean-value form: 0 must lie in f(m) + J(X)(X - m) ⊂ f(m) ± |J(X)| r for every equation.
     for (int e = 0; e < n; ++e) {
-        Interval s = fm_[e];
-        for (int j = 0; j < n; ++j) s += J_[e * n + j] * d[j];
-        if (!s.contains_zero()) {
+        double s = 0.0;
+        for (int j = 0; j < n; ++j) s += J_[e * n + j].mag() * r[j];
+        s = s * (1.0 + g) + tiny;
+        if (fm_[e].lo() > s || fm_[e].hi() < -s) {
             excluded = true;
             return true;
         }
@@ -114,7 +120,6 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
             Ca[i][k] = std::fabs(C[i][k]);
             row_sum[i] += Ca[i][k];
         }
-    const double g = (n + 4) * 0x1p-52, tiny = (2 * n + 4) * DBL_MIN;
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
             // P = (C Jm)_ij, A = (|C| Jr)_ij; |C| |Jm| <= row_sum_i col_max_j bounds the rounding
@@ -140,10 +145,11 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
         }
         const double rad = (cfr + g * cfa) * (1.0 + g) + tiny;
         Cf_[i] = Interval(interval::down(cf - rad), interval::up(cf + rad));
-        // K_i = m_i - (C f(m))_i + sum_j M_ij d_j
-        Interval acc = Interval(m_[i]) - Cf_[i];
-        for (int j = 0; j < n; ++j) acc += M_[i * n + j] * d[j];
-        K_[i] = acc;
+        // K_i = m_i - (C f(m))_i + sum_j M_ij (X_j - m_j) ⊂ m_i - (C f(m))_i ± |M| r
+        double spread = 0.0;
+        for (int j = 0; j < n; ++j) spread += M_[i * n + j].mag() * r[j];
+        spread = spread * (1.0 + g) + tiny;
+        K_[i] = (Interval(m_[i]) - Cf_[i]) + Interval(-spread, spread);
     }
     if (!hansen_sengupta_) return true;
     // Hansen-Sengupta sweep on C J (x - m) = -C f(m), with C J = I - M, started from
