@@ -28,7 +28,7 @@ Options:
   -q, --quiet         solve: print nothing but errors (no table, no progress line).
   --bisections-per-job N
                       solve under mpirun: each job a worker runs is N bisections of one box
-                      (overrides parallel.bisections_per_job; default 1000).
+                      (overrides parallel.bisections_per_job; default 10000).
   -h, --help          Show this help and exit.
   -V, --version       Show the version, git commit, compiler and build type, and exit.
 
