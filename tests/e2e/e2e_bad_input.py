@@ -8,6 +8,7 @@ import os
 import subprocess
 import sys
 import tempfile
+from verdict import finish
 
 failures = []
 
@@ -83,11 +84,7 @@ def main():
         if leftovers:
             failures.append(f"left behind: {leftovers}")
 
-    for f in failures:
-        print("FAIL: " + f)
-    if failures:
-        sys.exit(1)
-    print("PASS")
+    finish(failures)
 
 
 if __name__ == "__main__":

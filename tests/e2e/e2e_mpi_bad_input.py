@@ -15,6 +15,7 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from mpi_common import launcher_env, run_group  # noqa: E402
+from verdict import finish
 
 TIMEOUT_S = 120
 failures = []
@@ -88,11 +89,7 @@ def main():
         r = run_group([launcher, "-np", "0", "solve", example], TIMEOUT_S, env=env, cwd=cwd)
         if r.returncode != 2 or len(r.stderr.splitlines()) != 1 or "whole number" not in r.stderr:
             failures.append(f"launcher -np 0: status {r.returncode}, stderr {r.stderr!r}")
-    for f in failures:
-        print("FAIL: " + f)
-    if failures:
-        sys.exit(1)
-    print("PASS")
+    finish(failures)
 
 
 if __name__ == "__main__":

@@ -16,6 +16,7 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from mpi_common import compare_solutions, launcher_env, read_solutions, run_group  # noqa: E402
+from verdict import finish
 
 TIMEOUT_S = 300
 
@@ -78,11 +79,7 @@ def main():
                 failures.append(f"K={k}: summary.json's parallel section is {par}")
             elif int(k) > 1 and n and par.get("bisections_per_job") != int(n):
                 failures.append(f"K={k} N={n}: summary.json says {par.get('bisections_per_job')} bisections per job")
-    for f in failures:
-        print("FAIL: " + f)
-    if failures:
-        sys.exit(1)
-    print("PASS")
+    finish(failures)
 
 
 if __name__ == "__main__":

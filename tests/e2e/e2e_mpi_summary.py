@@ -13,6 +13,7 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from mpi_common import launcher_env, run_group  # noqa: E402
+from verdict import finish
 
 K, N = 3, 100
 
@@ -75,11 +76,7 @@ def main():
               f"master sent {master['messages_sent']} messages for {master['jobs']} jobs and {K - 1} stops")
         check(0 <= s["time"]["solve_s"] <= s["time"]["total_s"], f"time is {s['time']}")
         check(s["status"] == "complete", f"status {s['status']}")
-    for f in failures:
-        print("FAIL: " + f)
-    if failures:
-        sys.exit(1)
-    print("PASS")
+    finish(failures)
 
 
 if __name__ == "__main__":

@@ -14,6 +14,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.dont_write_bytecode = True  # keep the source tree clean
 sys.path.insert(0, HERE)
 from check_solutions import NAMES, read_expected  # noqa: E402
+from verdict import finish
 
 HEADER = ["id"] + NAMES + ["status", "width", "residual"] + [f"{n}_{e}" for n in NAMES for e in ("lo", "hi")]
 
@@ -55,11 +56,7 @@ def main():
             got = verdict(tmp, text, expected)
             if got != want:
                 failures.append(f"{what}: exit status {got}, expected {want}")
-    for f in failures:
-        print("FAIL: " + f)
-    if failures:
-        sys.exit(1)
-    print("PASS")
+    finish(failures)
 
 
 if __name__ == "__main__":
