@@ -13,17 +13,28 @@ using interval::Interval;
 
 namespace {
 
-// x^2 + y^2 = 1, y = 2x - 1/2: two regular solutions.
-solve::System circle_line() {
+// A system in x, y over [-r, r]^2, its two equations built by `make(x, y)`.
+template <class Make>
+solve::System two_unknowns(double r, Make make) {
     expr::Graph g;
     const auto x = expr::variable(g, 0), y = expr::variable(g, 1);
     solve::System s;
-    s.tape = expr::Tape(g, {sqr(x) + sqr(y) - 1.0, y - 2.0 * x + 0.5}, 2);
+    s.tape = expr::Tape(g, make(x, y), 2);
     s.names = {"x", "y"};
     s.domain = Box(2);
-    s.domain[0] = {-2.0, 2.0};
-    s.domain[1] = {-2.0, 2.0};
+    s.domain[0] = {-r, r};
+    s.domain[1] = {-r, r};
     return s;
+}
+
+// x^2 + y^2 = 1, y = 2x - 1/2: two regular solutions.
+solve::System circle_line() {
+    return two_unknowns(2.0, [](auto x, auto y) { return std::vector<expr::Expr>{sqr(x) + sqr(y) - 1.0, y - 2.0 * x + 0.5}; });
+}
+
+// x^2 + y^2 = 1, x y = 1/4: four solutions, x + y = ±sqrt(3/2), x - y = ±sqrt(1/2).
+solve::System circle_hyperbola() {
+    return two_unknowns(3.0, [](auto x, auto y) { return std::vector<expr::Expr>{sqr(x) + sqr(y) - 1.0, x * y - 0.25}; });
 }
 
 }  // namespace
@@ -49,14 +60,9 @@ TEST_CASE("the search certifies both solutions of a circle and a line", "[solve]
 }
 
 TEST_CASE("a double root is reported as one uncertain solution, not dropped", "[solve]") {
-    expr::Graph g;
-    const auto x = expr::variable(g, 0), y = expr::variable(g, 1);
-    solve::System s;
     // The line y = 1 is tangent to the circle at (0, 1): Newton cannot certify it.
-    s.tape = expr::Tape(g, {sqr(x) + sqr(y) - 1.0, y - 1.0}, 2);
-    s.domain = Box(2);
-    s.domain[0] = {-2.0, 2.0};
-    s.domain[1] = {-2.0, 2.0};
+    const solve::System s =
+        two_unknowns(2.0, [](auto x, auto y) { return std::vector<expr::Expr>{sqr(x) + sqr(y) - 1.0, y - 1.0}; });
     solve::SearchOptions o;
     o.epsilon = 1e-4;
     solve::Search search(s, o);
@@ -68,13 +74,8 @@ TEST_CASE("a double root is reported as one uncertain solution, not dropped", "[
 }
 
 TEST_CASE("a system without solutions in the domain ends with none", "[solve]") {
-    expr::Graph g;
-    const auto x = expr::variable(g, 0), y = expr::variable(g, 1);
-    solve::System s;
-    s.tape = expr::Tape(g, {sqr(x) + sqr(y) - 1.0, y - 5.0}, 2);
-    s.domain = Box(2);
-    s.domain[0] = {-2.0, 2.0};
-    s.domain[1] = {-2.0, 2.0};
+    const solve::System s =
+        two_unknowns(2.0, [](auto x, auto y) { return std::vector<expr::Expr>{sqr(x) + sqr(y) - 1.0, y - 5.0}; });
     solve::Search search(s, {});
     const auto r = search.run(s.domain);
     CHECK(r.solutions.empty());
@@ -82,14 +83,7 @@ TEST_CASE("a system without solutions in the domain ends with none", "[solve]") 
 }
 
 TEST_CASE("a bisection budget returns residual boxes that, with the solutions, cover the box", "[solve]") {
-    // x^2 + y^2 = 1, x y = 1/4: four solutions, x + y = ±sqrt(3/2), x - y = ±sqrt(1/2).
-    expr::Graph g;
-    const auto x = expr::variable(g, 0), y = expr::variable(g, 1);
-    solve::System s;
-    s.tape = expr::Tape(g, {sqr(x) + sqr(y) - 1.0, x * y - 0.25}, 2);
-    s.domain = Box(2);
-    s.domain[0] = {-3.0, 3.0};
-    s.domain[1] = {-3.0, 3.0};
+    const solve::System s = circle_hyperbola();
     std::vector<std::array<double, 2>> roots;
     for (double sp : {-1.0, 1.0})
         for (double sm : {-1.0, 1.0}) {
@@ -135,15 +129,9 @@ TEST_CASE("the serial driver stops at a box limit and keeps the unexplored boxes
 }
 
 TEST_CASE("a certified solution's unique region holds that solution only", "[solve]") {
-    // x^2 + y^2 = 1, x y = 1/4: four solutions close enough that a careless unique region
-    // (say, a hull of two proved boxes) could swallow a neighbour.
-    expr::Graph g;
-    const auto x = expr::variable(g, 0), y = expr::variable(g, 1);
-    solve::System s;
-    s.tape = expr::Tape(g, {sqr(x) + sqr(y) - 1.0, x * y - 0.25}, 2);
-    s.domain = Box(2);
-    s.domain[0] = {-3.0, 3.0};
-    s.domain[1] = {-3.0, 3.0};
+    // Four solutions close enough that a careless unique region (say, a hull of two proved
+    // boxes) could swallow a neighbour.
+    const solve::System s = circle_hyperbola();
     solve::Search search(s, {});
     const auto all = search.run(s.domain);
     REQUIRE(all.solutions.size() == 4);
