@@ -10,7 +10,6 @@ namespace {
 bool same_certified(const Solution& a, const Solution& b) {
     return a.enclosure.subset_of(b.unique_region) || b.enclosure.subset_of(a.unique_region);
 }
-Box hull_of(const Box& a, const Box& b) { return interval::hull(a, b); }
 }  // namespace
 
 void SolutionSet::add(const Solution& s) {
@@ -34,7 +33,7 @@ void SolutionSet::add(const Solution& s) {
         again = false;
         for (auto it = uncertain_.begin(); it != uncertain_.end(); ++it) {
             if (!it->enclosure.intersects(merged.enclosure)) continue;
-            merged.enclosure = hull_of(merged.enclosure, it->enclosure);
+            merged.enclosure = interval::hull(merged.enclosure, it->enclosure);
             merged.residual = std::max(merged.residual, it->residual);
             uncertain_.erase(it);
             again = true;

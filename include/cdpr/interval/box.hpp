@@ -54,11 +54,6 @@ public:
             if (!v_[i].subset_of(outer[i])) return false;
         return true;
     }
-    bool interior_subset_of(const Box& outer) const {
-        for (std::size_t i = 0; i < n_; ++i)
-            if (!outer[i].interior_contains(v_[i])) return false;
-        return true;
-    }
     bool intersects(const Box& other) const {
         for (std::size_t i = 0; i < n_; ++i)
             if (intersect(v_[i], other[i]).is_empty()) return false;

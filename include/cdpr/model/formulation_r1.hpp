@@ -10,8 +10,6 @@
 
 namespace cdpr::model {
 
-inline constexpr int kR1Unknowns = 12;
-
 // Builds the 12 equations in the order (5a-c), (6a-c), (10a-f) into a System over `domain`;
 // with `redundant`, three more (moments about the axes b2b3, b1b3, b1b2, each isolating one
 // tension) that HC4 uses and Newton does not.
