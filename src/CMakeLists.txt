@@ -35,6 +35,11 @@ target_sources(cdpr_core PRIVATE
 )
 target_link_libraries(cdpr_core PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
 
+# The parallel layer's MPI-free part: checkpoints (Boost.Serialization only), so unit tests and
+# the serial solver need no MPI.
+target_sources(cdpr_core PRIVATE parallel/checkpoint.cpp)
+target_link_libraries(cdpr_core PUBLIC Boost::serialization)
+
 # parallel layer: the MPI master/worker scheme (the only place MPI appears).
 add_library(cdpr_parallel
   parallel/master.cpp
@@ -47,6 +52,7 @@ add_executable(cdpr-dgp
   app/main.cpp
   app/check_command.cpp
   app/cli.cpp
+  app/interrupt.cpp
   app/progress_line.cpp
   app/solve_command.cpp
   app/terminal_table.cpp

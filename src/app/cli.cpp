@@ -9,7 +9,7 @@ const char* help_text() {
 found by interval branch-and-contract, each enclosed in a small box and certified where possible.
 
 Usage:
-  cdpr-dgp solve CONFIG.yaml [--out DIR] [--quiet] [--bisections-per-job N]
+  cdpr-dgp solve CONFIG.yaml [--out DIR] [--quiet] [--bisections-per-job N] [--resume FILE]
   mpirun -np K cdpr-dgp solve CONFIG.yaml ...   (rank 0: master, ranks 1..K-1: workers)
   cdpr-dgp check CONFIG.yaml
   cdpr-dgp --help | --version
@@ -18,7 +18,9 @@ Commands:
   solve CONFIG.yaml   Solve the problem the config describes. Prints the solutions as a table
                       and writes DIR/solutions.csv and DIR/summary.json (and DIR/pending.csv when
                       a limit stopped the search). The folder is written in full or not at all;
-                      an earlier run's folder is replaced.
+                      an earlier run's folder is replaced. Saves its state to a checkpoint
+                      file (DIR.checkpoint, or checkpoint.file) every checkpoint.interval
+                      seconds (default 60) and at the end.
   check CONFIG.yaml   Validate the config only; prints "CONFIG: ok" and what it describes.
 
 Options:
@@ -29,6 +31,10 @@ Options:
   --bisections-per-job N
                       solve under mpirun: each job a worker runs is N bisections of one box
                       (overrides parallel.bisections_per_job; default 10000).
+  --resume FILE       solve: go on from the checkpoint FILE (with any number of ranks) instead of
+                      from the whole domain; the result is that of an uninterrupted run. The
+                      config must describe the same problem (limits, parallel and checkpoint
+                      settings may differ).
   -h, --help          Show this help and exit.
   -V, --version       Show the version, git commit, compiler and build type, and exit.
 
@@ -38,7 +44,8 @@ Exit status:
   2  bad input (command line, config, output folder); nothing written
   3  stopped by solver.max_time or solver.max_boxes; results are partial, pending.csv lists
      the unexplored boxes
-  4  interrupted
+  4  interrupted by SIGUSR1, SIGINT or SIGTERM: a checkpoint was written (the message names
+     the command that resumes it); results are partial
 
 The config keys are documented in README.md ("Configuration"); configs/example1.yaml and
 configs/example2.yaml are the two examples of the paper.
@@ -68,6 +75,11 @@ CliArgs parse_args(const std::vector<std::string>& args) {
             a.out = args[++i];
         } else if (s.rfind("--out=", 0) == 0) {
             a.out = s.substr(6);
+        } else if (s == "--resume" || s.rfind("--resume=", 0) == 0) {
+            if (s.size() > 8) a.resume = s.substr(9);
+            else if (i + 1 < args.size()) a.resume = args[++i];
+            else throw UsageError("--resume needs a checkpoint file");
+            if (a.resume->empty()) throw UsageError("--resume needs a checkpoint file");
         } else if (s == "--bisections-per-job" || s.rfind("--bisections-per-job=", 0) == 0) {
             std::string v;
             if (s.size() > 20 && s[20] == '=') v = s.substr(21);
@@ -98,8 +110,8 @@ CliArgs parse_args(const std::vector<std::string>& args) {
     if (positional.size() > 2) throw UsageError(cmd + " takes one config file, got also '" + positional[2] + "'");
     a.config = positional[1];
     if (a.out && a.out->empty()) throw UsageError("--out needs a folder name");
-    if (a.command == Command::Check && (a.out || a.quiet || a.bisections_per_job))
-        throw UsageError(std::string(a.out ? "--out" : a.quiet ? "--quiet" : "--bisections-per-job") +
+    if (a.command == Command::Check && (a.out || a.quiet || a.bisections_per_job || a.resume))
+        throw UsageError(std::string(a.out ? "--out" : a.quiet ? "--quiet" : a.resume ? "--resume" : "--bisections-per-job") +
                          " is an option of solve, not of check");
     return a;
 }

@@ -22,6 +22,7 @@ struct CliArgs {
     std::optional<std::filesystem::path> out;  // solve: default results/<config name>/
     bool quiet = false;
     std::optional<std::uint64_t> bisections_per_job;  // overrides parallel.bisections_per_job
+    std::optional<std::filesystem::path> resume;      // solve: go on from this checkpoint
 };
 
 // Throws UsageError on a bad command line.

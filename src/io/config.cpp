@@ -1,5 +1,6 @@
 #include "cdpr/io/config.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -16,7 +17,8 @@ using detail::YamlField;
 
 namespace {
 
-const std::vector<std::string> kTopKeys = {"robot", "cables", "search", "solver", "parallel"};
+const std::vector<std::string> kTopKeys = {"robot", "cables", "search", "solver", "parallel", "checkpoint"};
+const std::vector<std::string> kCheckpointKeys = {"interval", "file"};
 const std::vector<std::string> kParallelKeys = {"bisections_per_job", "boxes_per_worker"};
 const std::vector<std::string> kRobotKeys = {"base", "platform", "center_of_mass", "load"};
 const std::vector<std::string> kCablesKeys = {"lengths"};
@@ -160,6 +162,17 @@ void read_parallel(const YamlField& parallel, Config& c) {
     if (auto f = parallel.optional("boxes_per_worker")) c.parallel.boxes_per_worker = f->positive_integer();
 }
 
+void read_checkpoint(const YamlField& checkpoint, Config& c) {
+    if (checkpoint.is_null()) return;
+    checkpoint.expect_map(kCheckpointKeys);
+    if (auto f = checkpoint.optional("interval")) c.checkpoint.interval_s = f->positive_number();
+    if (auto f = checkpoint.optional("file")) {
+        const std::string s = f->string();
+        if (s.empty() || s.back() == '/') f->fail("must be a file name, got '" + s + "'");
+        c.checkpoint.file = s;
+    }
+}
+
 // The key whose value model::validate complains about.
 std::string key_of_geometry_error(const std::string& message) {
     if (message.rfind("base", 0) == 0) return "robot.base";
@@ -197,6 +210,7 @@ Config load_config(const fs::path& file) {
     if (auto f = top.optional("search")) read_search(*f, c.spec);
     if (auto f = top.optional("solver")) read_solver(*f, c);
     if (auto f = top.optional("parallel")) read_parallel(*f, c);
+    if (auto f = top.optional("checkpoint")) read_checkpoint(*f, c);
 
     try {
         model::validate(c.spec.instance);
@@ -211,6 +225,30 @@ Config load_config(const fs::path& file) {
                           ": robot.load: too large: the default search.tension_max, 2 |load|, is not finite");
     c.as_read = detail::yaml_to_json(root);
     return c;
+}
+
+}  // namespace cdpr::io
+
+namespace cdpr::io {
+
+nlohmann::json problem_identity(const Config& config) {
+    nlohmann::json id = nlohmann::json::parse(config.as_read.dump());  // sorted keys
+    id.erase("parallel");
+    id.erase("checkpoint");
+    if (id.contains("solver") && id["solver"].is_object()) {
+        id["solver"].erase("max_time");
+        id["solver"].erase("max_boxes");
+    }
+    id["solver"]["formulation"] = config.formulation;  // the one solved, whatever chose it
+    return id;
+}
+
+std::string first_difference(const nlohmann::json& a, const nlohmann::json& b) {
+    const nlohmann::json patch = nlohmann::json::diff(a, b);
+    if (patch.empty()) return "";
+    std::string path = patch[0]["path"].get<std::string>();  // "/cables/lengths/0"
+    std::replace(path.begin(), path.end(), '/', '.');
+    return path.empty() ? "(top level)" : path.substr(1);
 }
 
 }  // namespace cdpr::io

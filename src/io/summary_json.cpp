@@ -30,6 +30,11 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
                    {"requested", box_json(run.names, run.requested)}};
     if (run.status != "complete")
         j["pending"] = {{"boxes", run.pending_boxes}, {"file", "pending.csv"}, {"stopped_by", run.stopped_by}};
+    j["checkpoint"] = {{"file", run.checkpoint},
+                       {"writes", run.checkpoint_writes},
+                       {"bytes", run.checkpoint_bytes},
+                       {"write_s", run.checkpoint_s},
+                       {"resumed_from", run.resumed_from.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(run.resumed_from)}};
     if (!run.ranks.empty()) {
         nlohmann::ordered_json ranks = nlohmann::ordered_json::array();
         for (const parallel::RankStats& r : run.ranks)

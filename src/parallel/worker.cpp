@@ -12,6 +12,31 @@ namespace cdpr::parallel {
 namespace mpi = boost::mpi;
 using Clock = std::chrono::steady_clock;
 
+namespace {
+
+// Search::run(job.box, job.budget), done in chunks so that a pending kAbort cuts it short: the
+// chunks' residual boxes form the same kind of depth-first stack (back = next).
+solve::SearchResult run_job(const mpi::communicator& comm, solve::Search& search, const Job& job) {
+    constexpr std::uint64_t kChunk = 256;
+    solve::SearchResult out;
+    solve::SolutionSet found;
+    std::vector<interval::Box> stack{job.box};
+    while (!stack.empty() && out.stats.bisections < job.budget && !comm.iprobe(0, kAbort)) {
+        const interval::Box box = stack.back();
+        stack.pop_back();
+        if (found.covers(box)) continue;
+        solve::SearchResult r = search.run(box, std::min(kChunk, job.budget - out.stats.bisections));
+        out.stats += r.stats;
+        found.add(r.solutions);
+        for (auto& b : r.residual) stack.push_back(std::move(b));
+    }
+    out.residual = std::move(stack);
+    out.solutions = found.sorted();
+    return out;
+}
+
+}  // namespace
+
 void run_worker(const mpi::communicator& comm, const solve::System& system, const solve::SearchOptions& options) {
     solve::Search search(system, options);
     RankStats me;
@@ -26,10 +51,14 @@ void run_worker(const mpi::communicator& comm, const solve::System& system, cons
             comm.recv(0, kStop);
             break;
         }
+        if (st.tag() == kAbort) {  // the jobs before it are answered already
+            comm.recv(0, kAbort);
+            continue;
+        }
         Job job;
         comm.recv(0, kJob, job);
         const auto busy_from = Clock::now();
-        solve::SearchResult r = search.run(job.box, job.budget);
+        solve::SearchResult r = run_job(comm, search, job);
         Result result{job.id, std::move(r.residual), std::move(r.solutions), r.stats, 0.0};
         result.busy_s = std::chrono::duration<double>(Clock::now() - busy_from).count();
         me.busy_s += result.busy_s;

@@ -42,6 +42,10 @@ else()
   add_test(NAME "e2e mpi: summary parallel section"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_mpi_summary.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${_ex2})
   set_tests_properties("e2e mpi: example1 K=3 same as serial" PROPERTIES TIMEOUT 900)
+  # Killed (SIGKILL at seeded moments), signalled (SIGUSR1, SIGINT) and resumed runs of Example 1.
+  add_test(NAME "e2e mpi: checkpoint, kill and resume"
+           COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_checkpoint.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${PROJECT_SOURCE_DIR})
+  set_tests_properties("e2e mpi: checkpoint, kill and resume" PROPERTIES TIMEOUT 900)
   # A network of workstations: two network namespaces joined by a veth pair, Open MPI over TCP,
   # the master on one "host", the workers on the other. Needs root (CAP_NET_ADMIN); skipped
   # (exit status 77) where namespaces cannot be made.

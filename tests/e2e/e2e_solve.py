@@ -66,7 +66,7 @@ def main():
         sys.stdout.write(run.stdout)
         if run.returncode != 0:
             fail(f"exit status {run.returncode}, stderr: {run.stderr}")
-        if sorted(os.listdir(tmp)) != ["out"]:
+        if sorted(os.listdir(tmp)) != ["out", "out.checkpoint"]:  # the final checkpoint sits beside the folder
             fail(f"left behind: {os.listdir(tmp)}")
         files = sorted(os.listdir(out))
         if files != ["solutions.csv", "summary.json"]:

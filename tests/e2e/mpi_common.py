@@ -21,7 +21,7 @@ class Completed:
         self.timed_out, self.wall_s = timed_out, wall_s
 
 
-def _session_members(sid):
+def session_members(sid):
     pids = []
     for entry in os.listdir("/proc"):
         if not entry.isdigit():
@@ -47,9 +47,9 @@ def kill_session(leader):
     except ProcessLookupError:
         pass
     deadline = time.monotonic() + 5
-    while time.monotonic() < deadline and _session_members(leader):
+    while time.monotonic() < deadline and session_members(leader):
         time.sleep(0.1)
-    for pid in _session_members(leader):
+    for pid in session_members(leader):
         try:
             os.kill(pid, signal.SIGKILL)
         except ProcessLookupError:
@@ -70,7 +70,7 @@ def run_group(args, timeout, env=None, cwd=None):
         out, err = proc.communicate()
         timed_out = True
     # A rank may outlive a mpirun that exited early; leave nothing behind in any case.
-    if _session_members(proc.pid):
+    if session_members(proc.pid):
         kill_session(proc.pid)
     return Completed(args, proc.returncode, out, err, timed_out, time.monotonic() - start)
 

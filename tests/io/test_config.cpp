@@ -214,8 +214,14 @@ TEST_CASE("bad configs give one-line errors with file, line and key", "[io][conf
         {"YAML syntax error", variant(7, "  lengths: [7.5, 10.0, 9.5"), "bad.yaml:8: YAML syntax error: end of sequence flow not found"},
         {"tab indentation", variant(7, "\tlengths: [7.5, 10.0, 9.5]"), "bad.yaml:7: YAML syntax error"},
         {"empty file", "", "bad.yaml:1: top level: the file is empty"},
-        {"a list at the top", "- 1\n- 2\n", "bad.yaml:1: top level: expected a map with keys robot, cables, search, solver, parallel, got a list of 2 items"},
+        {"a list at the top", "- 1\n- 2\n", "bad.yaml:1: top level: expected a map with keys robot, cables, search, solver, parallel, checkpoint, got a list of 2 items"},
         {"two documents", joined(kValid) + "---\n" + joined(kValid), "bad.yaml:1: top level: the file holds 2 YAML documents"},
+        {"zero checkpoint interval", joined(kValid) + "checkpoint:\n  interval: 0\n", "bad.yaml:20: checkpoint.interval: must be > 0, got '0'"},
+        {"misspelt checkpoint key", joined(kValid) + "checkpoint:\n  intervall: 5\n",
+         "bad.yaml:20: checkpoint.intervall: unknown key (did you mean 'interval'?)"},
+        {"checkpoint file that is a folder", joined(kValid) + "checkpoint:\n  file: runs/\n",
+         "bad.yaml:20: checkpoint.file: must be a file name, got 'runs/'"},
+        {"checkpoint file a number", joined(kValid) + "checkpoint: {file: [1]}\n", "bad.yaml:19: checkpoint.file: expected"},
     };
     for (const Case& c : cases) {
         INFO(c.what);
@@ -287,4 +293,24 @@ TEST_CASE("a missing or unreadable file is a ConfigError naming it", "[io][confi
     } catch (const ConfigError& e) {
         CHECK(std::string(e.what()).find("it is a directory") != std::string::npos);
     }
+}
+
+TEST_CASE("the checkpoint section loads, and a problem's identity ignores how it is run", "[io][config]") {
+    TempDir dir;
+    const Config plain = load_config(dir.write("a.yaml", joined(kValid)));
+    CHECK(plain.checkpoint.interval_s == 60.0);
+    CHECK_FALSE(plain.checkpoint.file);
+    const Config run = load_config(dir.write("b.yaml", variant(17, "  max_time: 5") +
+                                                           "parallel:\n  bisections_per_job: 7\n"
+                                                           "checkpoint:\n  interval: 0.5\n  file: runs/x.ckpt\n"));
+    CHECK(run.checkpoint.interval_s == 0.5);
+    CHECK(run.checkpoint.file == fs::path("runs/x.ckpt"));
+    CHECK(cdpr::io::problem_identity(plain) == cdpr::io::problem_identity(run));
+    CHECK(cdpr::io::first_difference(cdpr::io::problem_identity(plain), cdpr::io::problem_identity(run)).empty());
+    const Config other = load_config(dir.write("c.yaml", variant(7, "  lengths: [7.5, 10.0, 9.25]")));
+    CHECK(cdpr::io::first_difference(cdpr::io::problem_identity(plain), cdpr::io::problem_identity(other)) ==
+          "cables.lengths.2");
+    const Config finer = load_config(dir.write("d.yaml", variant(13, "  epsilon: 1.0e-3")));
+    CHECK(cdpr::io::first_difference(cdpr::io::problem_identity(plain), cdpr::io::problem_identity(finer)) ==
+          "solver.epsilon");
 }

@@ -23,9 +23,9 @@ TEST_CASE("random robots with a known equilibrium: the solver returns it", "[mod
         ++cases;
         const model::DgpProblem p(known->spec);
         solve::SerialDriver driver(p.system(), {});
-        solve::Limits limits;
-        limits.max_time_s = 8.0;
-        const auto r = driver.run({p.canonical_domain()}, limits);
+        solve::DriveControl control;
+        control.limits.max_time_s = 8.0;
+        const auto r = driver.run({{p.canonical_domain()}, {}, {}}, control);
         bool held = false;
         for (const auto& s : r.solutions) {
             const auto rep = p.report(s);
@@ -40,7 +40,7 @@ TEST_CASE("random robots with a known equilibrium: the solver returns it", "[mod
         // Capped: the pose must lie in a box that is still to be searched (canonical frame).
         const auto canonical = test::to_canonical(p, known->pose);
         for (const auto& b : r.pending) held = held || b.contains(canonical);
-        INFO("case " << cases << ": complete " << r.complete << ", " << r.solutions.size() << " solutions, "
+        INFO("case " << cases << ": complete " << r.complete() << ", " << r.solutions.size() << " solutions, "
                      << r.stats.boxes << " boxes");
         CHECK(held);
     }

@@ -19,7 +19,7 @@ std::vector<model::ReportedSolution> solve_spec(const model::ProblemSpec& spec) 
     const model::DgpProblem p(spec);
     solve::SerialDriver driver(p.system(), {});
     const auto r = driver.run();
-    REQUIRE(r.complete);
+    REQUIRE(r.complete());
     std::vector<model::ReportedSolution> out;
     for (const auto& s : r.solutions)
         if (auto rep = p.report(s)) out.push_back(*rep);

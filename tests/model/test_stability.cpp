@@ -157,7 +157,7 @@ struct Solved {
 Solved solve_example(const model::DgpProblem& p) {
     solve::SerialDriver driver(p.system(), {});
     const auto r = driver.run();
-    REQUIRE(r.complete);
+    REQUIRE(r.complete());
     Solved out;
     for (const auto& s : r.solutions)
         if (auto rep = p.report(s)) {

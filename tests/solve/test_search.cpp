@@ -106,7 +106,7 @@ TEST_CASE("a bisection budget returns residual boxes that, with the solutions, c
         }
         // Continuing from the residual boxes finds exactly the four solutions.
         solve::SerialDriver driver(s, o);
-        const auto rest = driver.run(r.residual);
+        const auto rest = driver.run({r.residual, {}, {}});
         solve::SolutionSet merged;
         merged.add(r.solutions);
         merged.add(rest.solutions);
@@ -118,13 +118,13 @@ TEST_CASE("a bisection budget returns residual boxes that, with the solutions, c
 TEST_CASE("the serial driver stops at a box limit and keeps the unexplored boxes", "[solve]") {
     const solve::System s = circle_line();
     solve::SerialDriver driver(s, {});
-    solve::Limits limits;
-    limits.max_boxes = 1;
-    const auto r = driver.run({s.domain}, limits, {}, 1.0, 1);
-    CHECK_FALSE(r.complete);
+    solve::DriveControl control;
+    control.limits.max_boxes = 1;
+    const auto r = driver.run({{s.domain}, {}, {}}, control, 1);
+    CHECK(r.stopped_by == solve::StopReason::MaxBoxes);
     CHECK_FALSE(r.pending.empty());
-    const auto rest = driver.run(r.pending);
-    CHECK(rest.complete);
+    const auto rest = driver.run({r.pending, {}, {}});
+    CHECK(rest.complete());
     CHECK(rest.solutions.size() + r.solutions.size() == 2);
 }
 

@@ -3,6 +3,7 @@
 // Every error is a ConfigError whose message is one line: `<file>:<line>: <key path>: <what>`.
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -11,13 +12,19 @@
 #include "cdpr/model/dgp_problem.hpp"
 #include "cdpr/parallel/master_options.hpp"
 #include "cdpr/solve/search_options.hpp"
-#include "cdpr/solve/serial_driver.hpp"
+#include "cdpr/solve/drive_control.hpp"
 
 namespace cdpr::io {
 
 class ConfigError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
+};
+
+// Section `checkpoint`: how often the master saves its state, and where.
+struct CheckpointOptions {
+    double interval_s = 60.0;
+    std::optional<std::filesystem::path> file;  // default: the output folder's path + ".checkpoint"
 };
 
 struct Config {
@@ -28,6 +35,7 @@ struct Config {
     solve::SearchOptions options;
     solve::Limits limits;
     parallel::MasterOptions parallel;  // used when run with more than one MPI rank
+    CheckpointOptions checkpoint;
     nlohmann::ordered_json as_read;   // the file's content, scalars typed (summary.json "config")
     std::map<std::string, int> lines; // key path ("search.domain.x1") -> line in the file (1-based)
 
@@ -40,5 +48,12 @@ struct Config {
 // Throws ConfigError (missing or unreadable file, YAML syntax, unknown keys, wrong types or
 // values, degenerate geometry).
 Config load_config(const std::filesystem::path& file);
+
+// What defines the problem and the search, as read (keys sorted): the config without the keys
+// that change only how or how long it runs (parallel, checkpoint, solver.max_time,
+// solver.max_boxes). A checkpoint resumes only under a config of the same identity.
+nlohmann::json problem_identity(const Config& config);
+// The first key path where two identities differ ("cables.lengths.0"), empty when equal.
+std::string first_difference(const nlohmann::json& a, const nlohmann::json& b);
 
 }  // namespace cdpr::io

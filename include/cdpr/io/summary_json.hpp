@@ -1,7 +1,7 @@
 #pragma once
 // summary.json (schema 1): what was run, how it ended and how long it took. Top-level keys:
-// schema, status, counts, stats, time, domain, config, provenance, pending (only when a limit
-// stopped the run) and parallel (only when more than one rank ran).
+// schema, status, counts, stats, time, domain, checkpoint, config, provenance, pending (only
+// when a limit or a signal stopped the run) and parallel (only when more than one rank ran).
 #include <cstddef>
 #include <ostream>
 #include <string>
@@ -28,7 +28,11 @@ struct RunSummary {
     interval::Box requested;                 // the box asked for (input frame)
     nlohmann::ordered_json config;                   // the config as read
     std::size_t pending_boxes = 0;           // boxes left by a limit (written to pending.csv)
-    std::string stopped_by;                  // the limit that stopped the run: max_time | max_boxes
+    std::string stopped_by;                  // max_time | max_boxes | SIGUSR1 | SIGINT | SIGTERM
+    std::string checkpoint;                  // the checkpoint file written
+    std::size_t checkpoint_writes = 0, checkpoint_bytes = 0;  // how many, the last one's size
+    double checkpoint_s = 0.0;               // time spent writing them
+    std::string resumed_from;                // the checkpoint this run went on from (empty: none)
     // Distributed runs (more than one rank): one entry per rank, and the master's figures.
     std::vector<parallel::RankStats> ranks;
     parallel::MasterOptions parallel;

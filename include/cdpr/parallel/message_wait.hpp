@@ -6,6 +6,7 @@
 #include <boost/mpi/communicator.hpp>
 #include <boost/mpi/status.hpp>
 #include <chrono>
+#include <optional>
 #include <thread>
 
 namespace cdpr::parallel {
@@ -16,9 +17,15 @@ struct BackoffWait {
 
     // Blocks until a message from `source` (any_source allowed) with any tag is pending.
     boost::mpi::status wait(const boost::mpi::communicator& comm, int source) const {
+        return *wait(comm, source, [] { return false; });
+    }
+    // The same, but gives up (nullopt) as soon as give_up() is true; it is asked between probes.
+    template <class GiveUp>
+    std::optional<boost::mpi::status> wait(const boost::mpi::communicator& comm, int source, GiveUp give_up) const {
         auto sleep = min_sleep;
         for (;;) {
             if (auto s = comm.iprobe(source, boost::mpi::any_tag)) return *s;
+            if (give_up()) return std::nullopt;
             std::this_thread::sleep_for(sleep);
             sleep = std::min(sleep * 2, max_sleep);
         }

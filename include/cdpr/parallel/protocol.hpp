@@ -8,11 +8,15 @@
 //   kResult    worker -> master Result    what is left of a job: residual boxes, solutions, stats
 //   kStop      master -> worker (none)    no more work: leave the worker loop
 //   kStats     worker -> master RankStats the worker's totals, its last message
+//   kAbort     master -> worker (none)    the run is interrupted: cut the running job and any
+//                                         queued one short (a job's residual boxes are exact,
+//                                         so stopping early loses nothing)
 //
 // The master keeps up to two jobs in flight per worker (one running, one queued) so a worker
 // never waits a round trip for its next box. Every job is answered by exactly one result; the
 // master sends kStop only when no job is in flight and then receives one kStats from each
-// worker, so no message is pending when the ranks finalize.
+// worker, so no message is pending when the ranks finalize. A worker reads every kAbort before
+// the kStop that follows it (messages from one sender arrive in order).
 #include <cstdint>
 #include <vector>
 
@@ -24,7 +28,7 @@
 
 namespace cdpr::parallel {
 
-enum Tag : int { kJob = 1, kResult = 2, kStop = 3, kStats = 4 };
+enum Tag : int { kJob = 1, kResult = 2, kStop = 3, kStats = 4, kAbort = 5 };
 
 struct Job {
     std::uint64_t id = 0;

@@ -1,0 +1,67 @@
+#pragma once
+// What a driver (serial, or the MPI master) is given besides the system: where to start, when to
+// stop, and whom to tell. The state of a search between chunks is a DriveState: the boxes still
+// to search and the solutions and counters so far; it is what a checkpoint saves and a resumed
+// run starts from. (serialize() needs boost/serialization/vector.hpp where it is used.)
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "cdpr/solve/search_stats.hpp"
+#include "cdpr/solve/solution.hpp"
+
+namespace cdpr::solve {
+
+struct DriveState {
+    std::vector<interval::Box> boxes;  // still to search, in search order (first = next)
+    std::vector<Solution> solutions;   // found so far, de-duplicated
+    SearchStats stats;                 // summed over every run that led here
+
+    template <class Archive>
+    void serialize(Archive& ar, unsigned /*version*/) {
+        ar & boxes & solutions & stats;
+    }
+};
+
+// Counted from the start of this run (a resumed run gets the full limits again).
+struct Limits {
+    double max_time_s = std::numeric_limits<double>::infinity();
+    std::uint64_t max_boxes = std::numeric_limits<std::uint64_t>::max();
+};
+
+struct Progress {
+    std::uint64_t boxes = 0;       // processed so far
+    std::size_t pending = 0;       // boxes on the list
+    std::size_t solutions = 0;
+    double elapsed_s = 0.0;
+    std::size_t busy_workers = 0;  // distributed runs only
+};
+
+struct DriveControl {
+    Limits limits;
+    std::function<void(const Progress&)> on_progress;  // may be empty
+    double progress_interval_s = 1.0;
+    // Called with the whole state about every checkpoint_interval_s seconds (may be empty); a
+    // driver that cannot stop at once when interrupted (the master waits for its workers) also
+    // calls it then. The final state is the caller's to save (DriveResult::state()).
+    std::function<void(const DriveState&)> on_checkpoint;
+    double checkpoint_interval_s = std::numeric_limits<double>::infinity();
+    // Polled between chunks (e.g. a signal flag): true stops the run as a limit does, soon.
+    std::function<bool()> interrupted;
+};
+
+enum class StopReason { None, MaxTime, MaxBoxes, Interrupted };
+
+struct DriveResult {
+    std::vector<Solution> solutions;     // de-duplicated, sorted by point
+    std::vector<interval::Box> pending;  // not searched (the run was stopped), in search order
+    SearchStats stats;                   // including the resumed state's
+    StopReason stopped_by = StopReason::None;
+    double solve_s = 0.0;                // this run only
+
+    bool complete() const { return stopped_by == StopReason::None; }
+    DriveState state() const { return {pending, solutions, stats}; }
+};
+
+}  // namespace cdpr::solve
