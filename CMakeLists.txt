@@ -15,7 +15,8 @@ option(CDPR_BUILD_TESTS "Build the test suite" ON)
 # no -ffast-math, and no contraction of a*b+c into one FMA (see interval/rounding.hpp).
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
 if(CDPR_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Any undefined behaviour aborts the test that meets it (no "recover and go on").
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -30,6 +30,7 @@ target_sources(cdpr_core PRIVATE
   io/provenance.cpp
   io/solutions_csv.cpp
   io/summary_json.cpp
+  io/trace_csv.cpp
   io/yaml_field.cpp
   io/yaml_to_json.cpp
 )

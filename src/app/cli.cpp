@@ -10,6 +10,7 @@ found by interval branch-and-contract, each enclosed in a small box and certifie
 
 Usage:
   cdpr-dgp solve CONFIG.yaml [--out DIR] [--quiet] [--bisections-per-job N] [--resume FILE]
+                 [--trace]
   mpirun -np K cdpr-dgp solve CONFIG.yaml ...   (rank 0: master, ranks 1..K-1: workers)
   cdpr-dgp check CONFIG.yaml
   cdpr-dgp --help | --version
@@ -35,6 +36,8 @@ Options:
                       from the whole domain; the result is that of an uninterrupted run. The
                       config must describe the same problem (limits, parallel and checkpoint
                       settings may differ).
+  --trace             solve under mpirun: record every job (worker, times, boxes, message sizes) in
+                      DIR/trace.csv, for scripts/trace-model (sets parallel.trace).
   -h, --help          Show this help and exit.
   -V, --version       Show the version, git commit, compiler and build type, and exit.
 
@@ -70,6 +73,8 @@ CliArgs parse_args(const std::vector<std::string>& args) {
             version = true;
         } else if (s == "-q" || s == "--quiet") {
             a.quiet = true;
+        } else if (s == "--trace") {
+            a.trace = true;
         } else if (s == "-o" || s == "--out") {
             if (i + 1 >= args.size()) throw UsageError(s + " needs a folder name");
             a.out = args[++i];
@@ -110,8 +115,8 @@ CliArgs parse_args(const std::vector<std::string>& args) {
     if (positional.size() > 2) throw UsageError(cmd + " takes one config file, got also '" + positional[2] + "'");
     a.config = positional[1];
     if (a.out && a.out->empty()) throw UsageError("--out needs a folder name");
-    if (a.command == Command::Check && (a.out || a.quiet || a.bisections_per_job || a.resume))
-        throw UsageError(std::string(a.out ? "--out" : a.quiet ? "--quiet" : a.resume ? "--resume" : "--bisections-per-job") +
+    if (a.command == Command::Check && (a.out || a.quiet || a.bisections_per_job || a.resume || a.trace))
+        throw UsageError(std::string(a.out ? "--out" : a.quiet ? "--quiet" : a.resume ? "--resume" : a.trace ? "--trace" : "--bisections-per-job") +
                          " is an option of solve, not of check");
     return a;
 }

@@ -23,6 +23,7 @@ struct CliArgs {
     bool quiet = false;
     std::optional<std::uint64_t> bisections_per_job;  // overrides parallel.bisections_per_job
     std::optional<std::filesystem::path> resume;      // solve: go on from this checkpoint
+    bool trace = false;                               // solve: write trace.csv (sets parallel.trace)
 };
 
 // Throws UsageError on a bad command line.

@@ -11,6 +11,7 @@
 #include "cdpr/io/provenance.hpp"
 #include "cdpr/io/solutions_csv.hpp"
 #include "cdpr/io/summary_json.hpp"
+#include "cdpr/io/trace_csv.hpp"
 #include "cdpr/parallel/checkpoint.hpp"
 #include "cdpr/parallel/master.hpp"
 #include "cdpr/parallel/worker.hpp"
@@ -73,6 +74,10 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     const bool master = world.rank() == 0;
+    // Every rank, first thing: a signal (mpirun forwards SIGUSR1 and SIGTERM to all) must not
+    // kill a worker before the master has collected its job; only the master acts on it, as
+    // soon as the search starts.
+    install_interrupt_handlers();
     std::optional<io::Config> loaded;
     std::optional<model::DgpProblem> built;
     std::optional<io::OutputDir> out;
@@ -113,9 +118,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     const model::DgpProblem& problem = *built;
     parallel::MasterOptions parallel_options = config.parallel;
     if (args.bisections_per_job) parallel_options.bisections_per_job = *args.bisections_per_job;
-    // Every rank: a signal (mpirun forwards SIGUSR1 and SIGTERM to all) must not kill a worker
-    // before the master has collected its job; only the master acts on it.
-    install_interrupt_handlers();
+    parallel_options.trace = parallel_options.trace || args.trace;
     if (!master) {
         parallel::run_worker(world, problem.system(), config.options);
         return kComplete;
@@ -154,6 +157,8 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     solve::DriveResult result;
     parallel::ParallelResult distributed;
     if (world.size() == 1) {
+        if (parallel_options.trace)
+            std::cerr << "cdpr-dgp: note: a serial run has no jobs to trace (--trace, parallel.trace need mpirun -np K, K >= 2)\n";
         solve::SerialDriver driver(problem.system(), config.options);
         result = driver.run(std::move(from), control);
     } else {
@@ -190,12 +195,17 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     out->write("solutions.csv", [&](std::ostream& o) { io::write_solutions_csv(o, solutions); });
     if (!result.complete())
         out->write("pending.csv", [&](std::ostream& o) { io::write_pending_csv(o, problem.system().names, result.pending); });
+    if (parallel_options.trace && world.size() > 1)
+        out->write("trace.csv", [&](std::ostream& o) { io::write_trace_csv(o, distributed.trace); });
     summary.total_s = std::chrono::duration<double>(Clock::now() - start).count();
     out->write("summary.json", [&](std::ostream& o) { o << io::summary_json(summary, io::provenance()).dump(2) << '\n'; });
     out->commit();
 
     if (!args.quiet) {
-        print_solution_table(std::cout, solutions);
+        if (!solutions.empty()) print_solution_table(std::cout, solutions);
+        else if (result.complete())
+            std::cout << "No equilibrium: the whole domain was searched and holds no solution with tensions in [0, "
+                      << problem.tension_max() << "] N (this is a complete answer, not an error).\n";
         char line[256];
         std::snprintf(line, sizeof line, "%zu solution%s (%zu certified, %zu uncertain) in %.2f s, %llu boxes; written to %s",
                       solutions.size(), solutions.size() == 1 ? "" : "s", summary.certified, summary.uncertain,

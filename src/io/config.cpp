@@ -19,7 +19,7 @@ namespace {
 
 const std::vector<std::string> kTopKeys = {"robot", "cables", "search", "solver", "parallel", "checkpoint"};
 const std::vector<std::string> kCheckpointKeys = {"interval", "file"};
-const std::vector<std::string> kParallelKeys = {"bisections_per_job", "boxes_per_worker"};
+const std::vector<std::string> kParallelKeys = {"bisections_per_job", "boxes_per_worker", "trace"};
 const std::vector<std::string> kRobotKeys = {"base", "platform", "center_of_mass", "load"};
 const std::vector<std::string> kCablesKeys = {"lengths"};
 const std::vector<std::string> kSearchKeys = {"tension_max", "domain"};
@@ -160,6 +160,7 @@ void read_parallel(const YamlField& parallel, Config& c) {
     parallel.expect_map(kParallelKeys);
     if (auto f = parallel.optional("bisections_per_job")) c.parallel.bisections_per_job = f->positive_integer();
     if (auto f = parallel.optional("boxes_per_worker")) c.parallel.boxes_per_worker = f->positive_integer();
+    if (auto f = parallel.optional("trace")) c.parallel.trace = f->boolean();
 }
 
 void read_checkpoint(const YamlField& checkpoint, Config& c) {

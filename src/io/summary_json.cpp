@@ -50,6 +50,7 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
         j["parallel"] = {{"ranks_total", run.ranks.size()},
                          {"bisections_per_job", run.parallel.bisections_per_job},
                          {"boxes_per_worker", run.parallel.boxes_per_worker},
+                         {"trace", run.parallel.trace ? nlohmann::ordered_json("trace.csv") : nlohmann::ordered_json()},
                          {"master_s_per_job", run.master_s_per_job},
                          {"ranks", ranks}};
     }

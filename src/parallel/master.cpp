@@ -37,6 +37,7 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::System& sy
     std::vector<interval::Box> boxes = std::move(start.boxes);
     std::reverse(boxes.begin(), boxes.end());  // a stack: back() is next
     std::map<std::uint64_t, interval::Box> in_flight_boxes;  // job id -> box, for checkpoints
+    std::map<std::uint64_t, JobRecord> in_flight_records;    // job id -> its trace so far
     auto state = [&] {
         solve::DriveState s{{}, found.sorted(), drive.stats};
         for (const auto& [id, box] : in_flight_boxes) s.boxes.push_back(box);
@@ -100,6 +101,12 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::System& sy
                 ++me.messages_sent;
                 me.bytes_sent += archive.size();
                 in_flight_boxes.emplace(job.id, job.box);
+                if (master.trace) {
+                    JobRecord rec;
+                    rec.id = job.id, rec.worker = w, rec.budget = budget, rec.sent_s = seconds_since(t0);
+                    rec.job_bytes = archive.size();
+                    in_flight_records.emplace(job.id, rec);
+                }
                 ++in_flight[w];
                 ++total_in_flight;
             }
@@ -125,6 +132,17 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::System& sy
         const double handled = seconds_since(handle_from);
         handling_s += handled;
         me.busy_s += handled;
+        if (master.trace) {
+            JobRecord rec = in_flight_records.at(r.id);
+            in_flight_records.erase(r.id);
+            rec.received_s = seconds_since(t0) - handled;
+            rec.busy_s = r.busy_s, rec.boxes = r.stats.boxes, rec.bisections = r.stats.bisections;
+            rec.residual_boxes = r.residual.size(), rec.solutions = r.solutions.size(), rec.handle_s = handled;
+            mpi::packed_oarchive size_of_result(comm);  // re-packed only when tracing
+            size_of_result << r;
+            rec.result_bytes = size_of_result.size();
+            out.trace.push_back(rec);
+        }
 
         if (control.on_progress && seconds_since(t0) >= next_report) {
             next_report = seconds_since(t0) + control.progress_interval_s;

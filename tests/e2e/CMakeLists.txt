@@ -14,6 +14,8 @@ add_test(NAME "e2e: bad input" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_bad_inp
          ${PROJECT_SOURCE_DIR})
 add_test(NAME "e2e: limit and replace" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_limit.py $<TARGET_FILE:cdpr-dgp>
          ${PROJECT_SOURCE_DIR})
+add_test(NAME "e2e: no solution is complete" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_no_solution.py $<TARGET_FILE:cdpr-dgp>
+         ${PROJECT_SOURCE_DIR})
 set_tests_properties("e2e: example1" PROPERTIES TIMEOUT 900)
 add_test(NAME "e2e: solutions checker" COMMAND ${Python3_EXECUTABLE} ${_e2e}/test_check_solutions.py
          ${_e2e}/expected_example1.txt)

@@ -46,6 +46,17 @@ def sigkill_session(leader):
         time.sleep(0.05)
 
 
+def wait_for_checkpoint(proc, path):
+    """Waits until the run has written its first checkpoint (it is then searching, its signal
+    handlers installed); False if it ended or took longer than TIMEOUT_S."""
+    deadline = time.monotonic() + TIMEOUT_S
+    while not os.path.exists(path):
+        if proc.poll() is not None or time.monotonic() > deadline:
+            return False
+        time.sleep(0.01)
+    return True
+
+
 def wait(proc, what):
     try:
         out, err = proc.communicate(timeout=TIMEOUT_S)
@@ -74,6 +85,12 @@ def resume(cmd, config, checkpoint, out, cwd, env, what):
                   cwd=cwd)
     if r.timed_out or r.returncode != 0:
         failures.append(f"{what}: resume exit status {r.returncode} (timed out: {r.timed_out}); {r.stderr.strip()!r}")
+        return False
+    with open(os.path.join(cwd, out, "summary.json"), encoding="utf-8") as f:
+        ranks = json.load(f).get("parallel", {}).get("ranks_total", 1)
+    wanted = int(cmd[2]) if len(cmd) > 1 else 1
+    if ranks != wanted:
+        failures.append(f"{what}: the resumed run had {ranks} ranks, not {wanted}")
         return False
     return True
 
@@ -106,13 +123,14 @@ def main():
                  ("mpirun -np 3", mpi(3), serial), ("mpirun -np 3", mpi(3), mpi(2))]
         for n, (name, cmd, again) in enumerate(cases):
             out, ckpt = f"killed{n}", f"killed{n}.checkpoint"
-            moment = rng.uniform(0.5, 1.5)
+            moment = rng.uniform(0.0, 0.8)
             proc = start(cmd + ["solve", "ex1.yaml", "--out", out, "--quiet"], cwd, env)
+            started = wait_for_checkpoint(proc, os.path.join(cwd, ckpt))
             time.sleep(moment)
-            mid_run = proc.poll() is None
+            mid_run = started and proc.poll() is None
             sigkill_session(proc.pid)
             proc.communicate()
-            what = f"{name} killed at {moment:.2f} s{'' if mid_run else ' (had finished)'}, resumed by {' '.join(os.path.basename(a) for a in again)}"
+            what = f"{name} killed {moment:.2f} s after its first checkpoint{'' if mid_run else ' (had finished)'}, resumed by {' '.join(os.path.basename(a) for a in again)}"
             if not os.path.exists(os.path.join(cwd, ckpt)):
                 failures.append(f"{what}: no checkpoint written")
                 continue
@@ -125,7 +143,8 @@ def main():
         for name, cmd, sig in [("mpirun -np 3", mpi(3), signal.SIGUSR1), ("serial", serial, signal.SIGINT)]:
             out, ckpt = f"signal-{sig.name}", f"signal-{sig.name}.checkpoint"
             proc = start(cmd + ["solve", "ex1.yaml", "--out", out, "--quiet"], cwd, env)
-            time.sleep(1.0)
+            wait_for_checkpoint(proc, os.path.join(cwd, ckpt))
+            time.sleep(0.3)
             what = f"{name} sent {sig.name}"
             if proc.poll() is not None:
                 failures.append(f"{what}: had finished before the signal; the machine is too fast for this test")
@@ -136,6 +155,9 @@ def main():
                 failures.append(f"{what}: exit status {rc}, expected 4; stderr {err.strip()!r}")
             if f"--resume {ckpt}" not in err or f"interrupted by {sig.name}" not in err:
                 failures.append(f"{what}: the message does not name the signal and the resume command: {err.strip()!r}")
+            if not os.path.exists(os.path.join(cwd, out, "summary.json")):
+                failures.append(f"{what}: no summary.json; stderr {err.strip()!r}")
+                continue
             with open(os.path.join(cwd, out, "summary.json"), encoding="utf-8") as f:
                 s = json.load(f)
             if s["status"] != "interrupted" or s["pending"]["stopped_by"] != sig.name or s["pending"]["boxes"] < 1:

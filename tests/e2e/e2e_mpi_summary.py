@@ -2,10 +2,12 @@
 """End-to-end: summary.json of a distributed run (K=3: a master and 2 workers) has the parallel
 section, and its numbers add up: 3 ranks (0 master, 1 and 2 workers), the workers' boxes sum to
 stats.boxes minus the master's boxes, the workers' jobs sum to the master's, every job was
-answered by one message, both workers had work, and the times are sane.
+answered by one message, both workers had work, and the times are sane. With --trace, trace.csv
+has one row per job whose boxes, workers and times agree with the summary.
 
 Usage: e2e_mpi_summary.py CDPR_DGP MPIRUN_CDPR CONFIG.yaml
 """
+import csv
 import json
 import os
 import sys
@@ -29,12 +31,14 @@ def main():
     with tempfile.TemporaryDirectory(prefix="cdpr-e2e-mpi-summary-") as tmp:
         out = os.path.join(tmp, "out")
         r = run_group([launcher, "-np", str(K), "solve", config, "--out", out, "--quiet",
-                       "--bisections-per-job", str(N)], 300, env=launcher_env(binary))
+                       "--bisections-per-job", str(N), "--trace"], 300, env=launcher_env(binary))
         if r.timed_out or r.returncode != 0:
             print(f"FAIL: exit status {r.returncode} (timed out: {r.timed_out}), stderr: {r.stderr!r}")
             sys.exit(1)
         with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
             s = json.load(f)
+        with open(os.path.join(out, "trace.csv"), newline="", encoding="utf-8") as f:
+            trace = list(csv.DictReader(f))
     par = s.get("parallel")
     if not isinstance(par, dict):
         print(f"FAIL: no parallel section in summary.json: keys {sorted(s)}")
@@ -76,6 +80,16 @@ def main():
               f"master sent {master['messages_sent']} messages for {master['jobs']} jobs and {K - 1} stops")
         check(0 <= s["time"]["solve_s"] <= s["time"]["total_s"], f"time is {s['time']}")
         check(s["status"] == "complete", f"status {s['status']}")
+        check(par.get("trace") == "trace.csv", f"parallel.trace is {par.get('trace')}")
+        check(len(trace) == master["jobs"], f"trace.csv has {len(trace)} rows for {master['jobs']} jobs")
+        check(sorted(int(t["job"]) for t in trace) == sorted(set(int(t["job"]) for t in trace)), "a job twice in trace.csv")
+        for w in (1, 2):
+            rows = [t for t in trace if int(t["worker"]) == w]
+            check(len(rows) == ranks[w]["jobs"], f"trace.csv: {len(rows)} jobs of worker {w}, summary {ranks[w]['jobs']}")
+            check(sum(int(t["boxes"]) for t in rows) == ranks[w]["boxes"], f"trace.csv: boxes of worker {w} do not add up")
+        bad = [t for t in trace if not (0 <= float(t["sent_s"]) <= float(t["received_s"]) <= s["time"]["solve_s"] + 1e-3
+                                        and int(t["bisections"]) <= int(t["budget"]) and int(t["result_bytes"]) > 0)]
+        check(not bad, f"trace.csv rows with impossible times or sizes: {bad[:2]}")
     finish(failures)
 
 

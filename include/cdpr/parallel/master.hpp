@@ -7,6 +7,7 @@
 
 #include <boost/mpi/communicator.hpp>
 
+#include "cdpr/parallel/job_record.hpp"
 #include "cdpr/parallel/master_options.hpp"
 #include "cdpr/parallel/rank_stats.hpp"
 #include "cdpr/solve/drive_control.hpp"
@@ -19,6 +20,7 @@ struct ParallelResult {
     solve::DriveResult drive;           // solutions, pending boxes, summed stats, why it stopped
     std::vector<RankStats> ranks;       // index = rank
     double master_s_per_job = 0.0;      // master's handling time per result
+    std::vector<JobRecord> trace;       // one per job, in the order results came (MasterOptions::trace)
 };
 
 // Searches on from `start`. When control.interrupted() turns true the master saves a checkpoint

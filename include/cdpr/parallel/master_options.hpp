@@ -9,6 +9,7 @@ struct MasterOptions {
     std::uint64_t bisections_per_job = 10000;  // N of Search::run(box, N) on a worker (measured best)
     std::size_t boxes_per_worker = 2;         // the initial split feeds each worker this many boxes
     int jobs_in_flight = 2;                   // per worker: one running, one queued
+    bool trace = false;                       // record every job (ParallelResult::trace)
 };
 
 }  // namespace cdpr::parallel
