@@ -7,12 +7,21 @@
 
 namespace cdpr::app {
 
-model::DgpProblem make_problem(const io::Config& config) {
-    try {
-        return model::DgpProblem(config.spec);
-    } catch (const std::invalid_argument& e) {
-        throw io::ConfigError(config.locate(e.what()));
+std::vector<model::DgpProblem> make_problems(const io::Config& config) {
+    std::vector<model::DgpProblem> out;
+    out.reserve(config.lengths.size());
+    for (std::size_t k = 0; k < config.lengths.size(); ++k) {
+        try {
+            out.emplace_back(config.instance(k));
+        } catch (const std::invalid_argument& e) {
+            if (!config.batch) throw io::ConfigError(config.locate(e.what()));
+            const auto& l = config.lengths[k];
+            char where[160];
+            std::snprintf(where, sizeof where, "cables.batch: instance %zu (lengths %g, %g, %g): ", k, l[0], l[1], l[2]);
+            throw io::ConfigError(config.locate(where + std::string(e.what())));
+        }
     }
+    return out;
 }
 
 std::string describe(const io::Config& c, const model::DgpProblem& problem) {
@@ -25,10 +34,13 @@ std::string describe(const io::Config& c, const model::DgpProblem& problem) {
     }
     if (c.limits.max_boxes != solve::Limits{}.max_boxes)
         limits += (limits.empty() ? "" : ", ") + std::string("max_boxes ") + std::to_string(c.limits.max_boxes);
+    std::string cables;
+    if (c.batch) cables = "a batch of " + std::to_string(c.lengths.size()) + " instances (cable lengths), the first";
+    else cables = "3 cables";
     std::snprintf(buf, sizeof buf,
-                  "3 cables of lengths %g, %g, %g m, load %g N, tensions up to %g N; %s, epsilon %g, "
+                  "%s of lengths %g, %g, %g m, load %g N, tensions up to %g N; %s, epsilon %g, "
                   "bisector %s, shaving %s; limits: %s",
-                  in.lengths[0], in.lengths[1], in.lengths[2], in.robot.load.norm(), problem.tension_max(),
+                  cables.c_str(), in.lengths[0], in.lengths[1], in.lengths[2], in.robot.load.norm(), problem.tension_max(),
                   c.formulation.c_str(), c.options.epsilon, solve::to_string(c.options.bisector),
                   c.options.shaving ? "on" : "off", limits.empty() ? "none" : limits.c_str());
     return buf;
@@ -36,8 +48,8 @@ std::string describe(const io::Config& c, const model::DgpProblem& problem) {
 
 int run_check(const CliArgs& args) {
     const io::Config config = io::load_config(args.config);
-    const model::DgpProblem problem = make_problem(config);
-    std::cout << args.config.string() << ": ok\n" << describe(config, problem) << '\n';
+    const std::vector<model::DgpProblem> problems = make_problems(config);
+    std::cout << args.config.string() << ": ok\n" << describe(config, problems[0]) << '\n';
     return kComplete;
 }
 

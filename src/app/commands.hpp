@@ -2,6 +2,7 @@
 // The commands of cdpr-dgp; each returns the exit status, and throws io::ConfigError or
 // io::OutputError for bad input (main turns them into one line on stderr and status 2).
 #include <string>
+#include <vector>
 
 #include <boost/mpi/communicator.hpp>
 
@@ -15,9 +16,10 @@ namespace cdpr::app {
 int run_solve(const CliArgs& args, const boost::mpi::communicator& world);
 int run_check(const CliArgs& args);
 
-// The problem of a config; DgpProblem's std::invalid_argument becomes a located ConfigError.
-model::DgpProblem make_problem(const io::Config& config);
-// One line: lengths, load, tension bound, formulation and options, limits.
+// The problem of each instance of a config (one, or a batch's); DgpProblem's
+// std::invalid_argument becomes a located ConfigError.
+std::vector<model::DgpProblem> make_problems(const io::Config& config);
+// One line: lengths (or the batch's size), load, tension bound, formulation and options, limits.
 std::string describe(const io::Config& config, const model::DgpProblem& problem);
 
 }  // namespace cdpr::app

@@ -40,7 +40,7 @@ fs::path checkpoint_file(const io::Config& config, const fs::path& out_dir) {
 }
 
 // The checkpoint to resume from, refused when it belongs to another problem.
-solve::DriveState resumed_state(const fs::path& file, const io::Config& config) {
+std::vector<solve::DriveState> resumed_states(const fs::path& file, const io::Config& config) {
     parallel::Checkpoint c;
     try {
         c = parallel::read_checkpoint(file);
@@ -55,7 +55,14 @@ solve::DriveState resumed_state(const fs::path& file, const io::Config& config) 
                               c.config + "; " + key + " differs in " + config.path.string() +
                               "): resume it with the config it was written for");
     }
-    return std::move(c.state);
+    if (c.states.size() != config.lengths.size())  // cannot happen with the same identity
+        throw io::ConfigError("--resume: " + file.string() + ": the checkpoint holds " + std::to_string(c.states.size()) +
+                              " instances, the config " + std::to_string(config.lengths.size()));
+    return std::move(c.states);
+}
+
+const char* status_name(solve::StopReason r) {
+    return r == solve::StopReason::None ? "complete" : r == solve::StopReason::Interrupted ? "interrupted" : "incomplete";
 }
 
 const char* stop_name(solve::StopReason r) {
@@ -79,21 +86,22 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     // soon as the search starts.
     install_interrupt_handlers();
     std::optional<io::Config> loaded;
-    std::optional<model::DgpProblem> built;
+    std::vector<model::DgpProblem> problems;  // one per instance
     std::optional<io::OutputDir> out;
     fs::path shown_dir, checkpoint_path;
-    solve::DriveState from;
+    std::vector<solve::DriveState> from;
     int status = kComplete;
     std::string error;
     try {
         loaded.emplace(io::load_config(args.config));
-        built.emplace(make_problem(*loaded));
+        problems = make_problems(*loaded);
         shown_dir = args.out ? *args.out : fs::path("results") / (loaded->name.empty() ? "run" : loaded->name);
         checkpoint_path = checkpoint_file(*loaded, shown_dir);
         if (master) {
             out.emplace(shown_dir);  // a bad --out fails now, not after the search
-            from = args.resume ? resumed_state(*args.resume, *loaded)
-                                : solve::DriveState{{built->canonical_domain()}, {}, {}};
+            if (args.resume) from = resumed_states(*args.resume, *loaded);
+            else
+                for (const model::DgpProblem& p : problems) from.push_back({{p.canonical_domain()}, {}, {}});
         }
     } catch (const io::ConfigError& e) {
         status = kBadInput, error = e.what();
@@ -115,32 +123,36 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
         return worst;
     }
     const io::Config& config = *loaded;
-    const model::DgpProblem& problem = *built;
+    std::vector<const solve::System*> systems;
+    for (const model::DgpProblem& p : problems) systems.push_back(&p.system());
     parallel::MasterOptions parallel_options = config.parallel;
     if (args.bisections_per_job) parallel_options.bisections_per_job = *args.bisections_per_job;
     parallel_options.trace = parallel_options.trace || args.trace;
     if (!master) {
-        parallel::run_worker(world, problem.system(), config.options);
+        parallel::run_worker(world, systems, config.options);
         return kComplete;
     }
 
     if (!args.quiet) {
-        std::cout << "cdpr-dgp: solving " << config.path.string() << ": " << describe(config, problem);
+        std::cout << "cdpr-dgp: solving " << config.path.string() << ": " << describe(config, problems[0]);
         if (world.size() > 1)
             std::cout << "; " << world.size() - 1 << " worker" << (world.size() > 2 ? "s" : "") << ", "
                       << parallel_options.bisections_per_job << " bisections per job";
         std::cout << std::endl;
-        if (args.resume)
-            std::cout << "cdpr-dgp: resuming from " << args.resume->string() << ": " << from.boxes.size()
-                      << " boxes to search, " << from.solutions.size() << " solutions found before" << std::endl;
+        if (args.resume) {
+            std::size_t boxes = 0, found = 0;
+            for (const solve::DriveState& s : from) boxes += s.boxes.size(), found += s.solutions.size();
+            std::cout << "cdpr-dgp: resuming from " << args.resume->string() << ": " << boxes << " boxes to search, "
+                      << found << " solutions found before" << std::endl;
+        }
     }
     ProgressLine progress(!args.quiet);
     io::RunSummary summary;
     const std::string identity = io::problem_identity(config).dump();
-    auto save = [&](const solve::DriveState& state) {
+    auto save = [&](const std::vector<solve::DriveState>& states) {
         const auto t = Clock::now();
         try {
-            summary.checkpoint_bytes = parallel::write_checkpoint(checkpoint_path, {identity, config.path.string(), state});
+            summary.checkpoint_bytes = parallel::write_checkpoint(checkpoint_path, {identity, config.path.string(), states});
             ++summary.checkpoint_writes;
         } catch (const parallel::CheckpointError& e) {
             progress.finish();
@@ -154,37 +166,47 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     control.on_checkpoint = save;
     control.checkpoint_interval_s = config.checkpoint.interval_s;
     control.interrupted = [] { return interrupt_signal() != 0; };
-    solve::DriveResult result;
+    solve::BatchResult result;
     parallel::ParallelResult distributed;
     if (world.size() == 1) {
         if (parallel_options.trace)
             std::cerr << "cdpr-dgp: note: a serial run has no jobs to trace (--trace, parallel.trace need mpirun -np K, K >= 2)\n";
-        solve::SerialDriver driver(problem.system(), config.options);
-        result = driver.run(std::move(from), control);
+        solve::SerialDriver driver(systems, config.options);
+        result = driver.run_batch(std::move(from), control);
     } else {
-        distributed = parallel::run_master(world, problem.system(), config.options, parallel_options, std::move(from), control);
-        result = std::move(distributed.drive);
+        distributed = parallel::run_master(world, systems, config.options, parallel_options, std::move(from), control);
+        result = std::move(distributed.batch);
     }
     progress.finish();
-    save(result.state());
+    save(result.states());
 
-    std::vector<model::ReportedSolution> solutions;
-    for (const solve::Solution& s : result.solutions)
-        if (std::optional<model::ReportedSolution> r = problem.report(s)) solutions.push_back(*r);
-    io::sort_by_point(solutions);
-
-    summary.status = result.complete() ? "complete"
-                     : result.stopped_by == solve::StopReason::Interrupted ? "interrupted"
-                                                                          : "incomplete";
-    for (const model::ReportedSolution& s : solutions)
-        (s.status == solve::SolutionStatus::Certified ? summary.certified : summary.uncertain)++;
-    summary.stats = result.stats;
+    // Per instance: the solutions in the input frame, and the counts.
+    std::vector<std::vector<model::ReportedSolution>> solutions(problems.size());
+    for (std::size_t k = 0; k < problems.size(); ++k) {
+        const solve::DriveResult& r = result.instances[k];
+        for (const solve::Solution& s : r.solutions)
+            if (std::optional<model::ReportedSolution> rep = problems[k].report(s)) solutions[k].push_back(*rep);
+        io::sort_by_point(solutions[k]);
+        io::InstanceSummary i;
+        i.lengths = config.lengths[k];
+        i.status = status_name(r.stopped_by);
+        for (const model::ReportedSolution& s : solutions[k])
+            (s.status == solve::SolutionStatus::Certified ? i.certified : i.uncertain)++;
+        i.boxes = r.stats.boxes;
+        i.pending_boxes = r.pending.size();
+        summary.certified += i.certified;
+        summary.uncertain += i.uncertain;
+        if (config.batch) summary.instances.push_back(i);
+    }
+    const model::DgpProblem& first = problems[0];
+    summary.status = status_name(result.stopped_by);
+    summary.stats = result.stats();
     summary.solve_s = result.solve_s;
-    summary.names = problem.system().names;
-    summary.searched_canonical = problem.canonical_domain();
-    summary.requested = problem.requested_domain();
+    summary.names = first.system().names;
+    summary.searched_canonical = first.canonical_domain();
+    summary.requested = first.requested_domain();
     summary.config = config.as_read;
-    summary.pending_boxes = result.pending.size();
+    summary.pending_boxes = result.pending();
     summary.stopped_by = stop_name(result.stopped_by);
     summary.checkpoint = checkpoint_path.string();
     if (args.resume) summary.resumed_from = args.resume->string();
@@ -192,32 +214,44 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     summary.parallel = parallel_options;
     summary.master_s_per_job = distributed.master_s_per_job;
 
-    out->write("solutions.csv", [&](std::ostream& o) { io::write_solutions_csv(o, solutions); });
-    if (!result.complete())
-        out->write("pending.csv", [&](std::ostream& o) { io::write_pending_csv(o, problem.system().names, result.pending); });
+    std::vector<std::vector<interval::Box>> pending;
+    for (const solve::DriveResult& r : result.instances) pending.push_back(r.pending);
+    if (config.batch) {
+        out->write("solutions.csv", [&](std::ostream& o) { io::write_batch_solutions_csv(o, solutions, config.lengths); });
+        out->write("instances.csv", [&](std::ostream& o) { io::write_instances_csv(o, summary.instances); });
+        if (!result.complete())
+            out->write("pending.csv", [&](std::ostream& o) { io::write_batch_pending_csv(o, summary.names, pending); });
+    } else {
+        out->write("solutions.csv", [&](std::ostream& o) { io::write_solutions_csv(o, solutions[0]); });
+        if (!result.complete())
+            out->write("pending.csv", [&](std::ostream& o) { io::write_pending_csv(o, summary.names, pending[0]); });
+    }
     if (parallel_options.trace && world.size() > 1)
         out->write("trace.csv", [&](std::ostream& o) { io::write_trace_csv(o, distributed.trace); });
     summary.total_s = std::chrono::duration<double>(Clock::now() - start).count();
     out->write("summary.json", [&](std::ostream& o) { o << io::summary_json(summary, io::provenance()).dump(2) << '\n'; });
     out->commit();
 
+    const std::size_t total = summary.certified + summary.uncertain;
     if (!args.quiet) {
-        if (!solutions.empty()) print_solution_table(std::cout, solutions);
+        if (config.batch) print_instance_table(std::cout, summary.instances);
+        else if (!solutions[0].empty()) print_solution_table(std::cout, solutions[0]);
         else if (result.complete())
             std::cout << "No equilibrium: the whole domain was searched and holds no solution with tensions in [0, "
-                      << problem.tension_max() << "] N (this is a complete answer, not an error).\n";
-        char line[256];
-        std::snprintf(line, sizeof line, "%zu solution%s (%zu certified, %zu uncertain) in %.2f s, %llu boxes; written to %s",
-                      solutions.size(), solutions.size() == 1 ? "" : "s", summary.certified, summary.uncertain,
-                      summary.total_s, static_cast<unsigned long long>(result.stats.boxes), shown_dir.string().c_str());
+                      << first.tension_max() << "] N (this is a complete answer, not an error).\n";
+        char line[320];
+        std::snprintf(line, sizeof line, "%zu solution%s (%zu certified, %zu uncertain)%s in %.2f s, %llu boxes; written to %s",
+                      total, total == 1 ? "" : "s", summary.certified, summary.uncertain,
+                      config.batch ? (" over " + std::to_string(problems.size()) + " instances").c_str() : "",
+                      summary.total_s, static_cast<unsigned long long>(summary.stats.boxes), shown_dir.string().c_str());
         std::cout << line << '\n';
         if (result.stopped_by == solve::StopReason::MaxTime || result.stopped_by == solve::StopReason::MaxBoxes)
-            std::cout << "INCOMPLETE: stopped by solver." << summary.stopped_by << " with " << result.pending.size()
+            std::cout << "INCOMPLETE: stopped by solver." << summary.stopped_by << " with " << summary.pending_boxes
                       << " boxes unexplored (listed in " << (shown_dir / "pending.csv").string()
                       << "); solutions may be missing; go on with --resume " << checkpoint_path.string() << '\n';
     }
     if (result.stopped_by == solve::StopReason::Interrupted) {
-        std::cerr << "cdpr-dgp: interrupted by " << summary.stopped_by << " with " << result.pending.size()
+        std::cerr << "cdpr-dgp: interrupted by " << summary.stopped_by << " with " << summary.pending_boxes
                   << " boxes unexplored; checkpoint written to " << checkpoint_path.string() << "; resume with: "
                   << (world.size() > 1 ? "mpirun ... " : "") << "cdpr-dgp solve " << config.path.string()
                   << " --resume " << checkpoint_path.string() << '\n';

@@ -31,4 +31,19 @@ void print_solution_table(std::ostream& out, const std::vector<model::ReportedSo
     }
 }
 
+void print_instance_table(std::ostream& out, const std::vector<io::InstanceSummary>& instances, std::size_t rows) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%8s %9s %9s %9s  %-11s %9s %9s %9s %10s", "instance", "rho1", "rho2", "rho3",
+                  "status", "solutions", "certified", "uncertain", "boxes");
+    out << buf << '\n';
+    for (std::size_t k = 0; k < instances.size() && k < rows; ++k) {
+        const io::InstanceSummary& i = instances[k];
+        std::snprintf(buf, sizeof buf, "%8zu %9.4f %9.4f %9.4f  %-11s %9zu %9zu %9zu %10llu", k, i.lengths[0],
+                      i.lengths[1], i.lengths[2], i.status.c_str(), i.certified + i.uncertain, i.certified, i.uncertain,
+                      static_cast<unsigned long long>(i.boxes));
+        out << buf << '\n';
+    }
+    if (instances.size() > rows) out << "... and " << instances.size() - rows << " more instances (instances.csv)\n";
+}
+
 }  // namespace cdpr::app

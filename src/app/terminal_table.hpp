@@ -4,11 +4,15 @@
 #include <ostream>
 #include <vector>
 
+#include "cdpr/io/summary_json.hpp"
 #include "cdpr/model/dgp_problem.hpp"
 
 namespace cdpr::app {
 
 // Rows in the order given (pass them sorted, as solutions.csv is: ids match).
 void print_solution_table(std::ostream& out, const std::vector<model::ReportedSolution>& solutions);
+// A batch run: one row per instance (lengths, status, solution counts, boxes), at most `rows`
+// rows (then a line saying how many more are in instances.csv).
+void print_instance_table(std::ostream& out, const std::vector<io::InstanceSummary>& instances, std::size_t rows = 50);
 
 }  // namespace cdpr::app

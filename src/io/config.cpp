@@ -21,7 +21,10 @@ const std::vector<std::string> kTopKeys = {"robot", "cables", "search", "solver"
 const std::vector<std::string> kCheckpointKeys = {"interval", "file"};
 const std::vector<std::string> kParallelKeys = {"bisections_per_job", "boxes_per_worker", "trace"};
 const std::vector<std::string> kRobotKeys = {"base", "platform", "center_of_mass", "load"};
-const std::vector<std::string> kCablesKeys = {"lengths"};
+const std::vector<std::string> kCablesKeys = {"lengths", "batch"};
+const std::vector<std::string> kBatchKeys = {"lengths", "grid"};
+const std::vector<std::string> kGridKeys = {"rho1", "rho2", "rho3"};
+constexpr std::size_t kMaxInstances = 100000;  // each instance has its own System (~10 kB)
 const std::vector<std::string> kSearchKeys = {"tension_max", "domain"};
 const std::vector<std::string> kSolverKeys = {"formulation",    "epsilon",       "shaving_delta",
                                               "shaving",        "bisector",      "max_time",
@@ -82,10 +85,54 @@ void read_robot(const YamlField& robot, model::Instance& in) {
     in.robot.load = vec3(robot.required("load"));
 }
 
-void read_cables(const YamlField& cables, model::Instance& in) {
+std::array<double, 3> three_lengths(const YamlField& f) {
+    const std::vector<YamlField> items = f.items(3, "a list of 3 cable lengths");
+    return {items[0].positive_number(), items[1].positive_number(), items[2].positive_number()};
+}
+
+// cables.batch: {lengths: [[r1, r2, r3], ...]} or {grid: {rho1: [from, to, count], ...}}.
+std::vector<std::array<double, 3>> read_batch(const YamlField& batch) {
+    batch.expect_map(kBatchKeys);
+    const std::optional<YamlField> list = batch.optional("lengths"), grid = batch.optional("grid");
+    if (list.has_value() == grid.has_value())
+        batch.fail(list ? "give either lengths or grid, not both" : "expected lengths: [[r1, r2, r3], ...] or grid: {rho1: [from, to, count], ...}");
+    std::vector<std::array<double, 3>> out;
+    if (list) {
+        const char* what = "a non-empty list of cable-length triples [[r1, r2, r3], ...]";
+        if (!list->node().IsSequence() || list->node().size() == 0) list->fail(std::string("expected ") + what);
+        if (list->node().size() > kMaxInstances) list->fail("more than " + std::to_string(kMaxInstances) + " instances");
+        for (const YamlField& item : list->items(list->node().size(), what)) out.push_back(three_lengths(item));
+        return out;
+    }
+    grid->expect_map(kGridKeys);
+    std::array<std::vector<double>, 3> axes;
+    std::size_t total = 1;
+    for (int i = 0; i < 3; ++i) {
+        const YamlField f = grid->required(kGridKeys[i]);
+        const std::vector<YamlField> v = f.items(3, "[from, to, count]: count lengths from `from` to `to`");
+        const double from = v[0].positive_number(), to = v[1].positive_number();
+        const std::uint64_t count = v[2].positive_integer();
+        if (count == 1 && from != to) f.fail("count 1 needs from == to");
+        if (count > kMaxInstances) f.fail("count " + std::to_string(count) + " is above " + std::to_string(kMaxInstances));
+        for (std::uint64_t k = 0; k < count; ++k)
+            axes[i].push_back(count == 1 ? from : from + (to - from) * static_cast<double>(k) / static_cast<double>(count - 1));
+        total *= count;
+        if (total > kMaxInstances) grid->fail("the grid has more than " + std::to_string(kMaxInstances) + " instances");
+    }
+    for (double r1 : axes[0])
+        for (double r2 : axes[1])
+            for (double r3 : axes[2]) out.push_back({r1, r2, r3});
+    return out;
+}
+
+void read_cables(const YamlField& cables, Config& c) {
     cables.expect_map(kCablesKeys);
-    const std::vector<YamlField> items = cables.required("lengths").items(3, "a list of 3 cable lengths");
-    for (int i = 0; i < 3; ++i) in.lengths[i] = items[i].positive_number();
+    const std::optional<YamlField> single = cables.optional("lengths"), batch = cables.optional("batch");
+    if (single && batch) cables.fail("give either lengths (one instance) or batch (several), not both");
+    if (!single && !batch) cables.required("lengths");  // the usual message: missing required key
+    c.batch = batch.has_value();
+    c.lengths = single ? std::vector{three_lengths(*single)} : read_batch(*batch);
+    for (int i = 0; i < 3; ++i) c.spec.instance.lengths[i] = c.lengths[0][i];
 }
 
 void read_domain(const YamlField& domain, model::ProblemSpec& spec) {
@@ -186,6 +233,12 @@ std::string key_of_geometry_error(const std::string& message) {
 
 }  // namespace
 
+model::ProblemSpec Config::instance(std::size_t k) const {
+    model::ProblemSpec s = spec;
+    for (int i = 0; i < 3; ++i) s.instance.lengths[i] = lengths.at(k)[i];
+    return s;
+}
+
 std::string Config::locate(const std::string& message) const {
     const std::string file = path.string();
     std::string best;
@@ -207,7 +260,7 @@ Config load_config(const fs::path& file) {
     const YamlField top(root, name, &c.lines);
     top.expect_map(kTopKeys);
     read_robot(top.required("robot"), c.spec.instance);
-    read_cables(top.required("cables"), c.spec.instance);
+    read_cables(top.required("cables"), c);
     if (auto f = top.optional("search")) read_search(*f, c.spec);
     if (auto f = top.optional("solver")) read_solver(*f, c);
     if (auto f = top.optional("parallel")) read_parallel(*f, c);

@@ -4,15 +4,35 @@
 
 namespace cdpr::io {
 
-void write_pending_csv(std::ostream& out, const std::vector<std::string>& names,
-                       const std::vector<interval::Box>& boxes) {
+namespace {
+
+void write_header(std::ostream& out, const std::vector<std::string>& names) {
     for (std::size_t i = 0; i < names.size(); ++i) out << (i ? "," : "") << names[i] << "_lo," << names[i] << "_hi";
     out << '\n';
-    for (const interval::Box& b : boxes) {
-        for (std::size_t i = 0; i < b.size(); ++i)
-            out << (i ? "," : "") << csv_number(b[i].lo()) << ',' << csv_number(b[i].hi());
-        out << '\n';
-    }
+}
+
+void write_box(std::ostream& out, const interval::Box& b) {
+    for (std::size_t i = 0; i < b.size(); ++i) out << (i ? "," : "") << csv_number(b[i].lo()) << ',' << csv_number(b[i].hi());
+    out << '\n';
+}
+
+}  // namespace
+
+void write_pending_csv(std::ostream& out, const std::vector<std::string>& names,
+                       const std::vector<interval::Box>& boxes) {
+    write_header(out, names);
+    for (const interval::Box& b : boxes) write_box(out, b);
+}
+
+void write_batch_pending_csv(std::ostream& out, const std::vector<std::string>& names,
+                             const std::vector<std::vector<interval::Box>>& boxes) {
+    out << "instance,";
+    write_header(out, names);
+    for (std::size_t k = 0; k < boxes.size(); ++k)
+        for (const interval::Box& b : boxes[k]) {
+            out << k << ',';
+            write_box(out, b);
+        }
 }
 
 }  // namespace cdpr::io

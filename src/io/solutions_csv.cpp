@@ -29,20 +29,39 @@ std::string solutions_csv_header() {
     return h;
 }
 
+namespace {
+
+void write_row(std::ostream& out, std::size_t id, const model::ReportedSolution& s) {
+    out << id;
+    for (double v : s.point) out << ',' << csv_number(v);
+    out << ',' << solve::to_string(s.status) << ',' << csv_number(s.width) << ',' << csv_number(s.residual);
+    for (const interval::Interval& e : s.enclosure) out << ',' << csv_number(e.lo()) << ',' << csv_number(e.hi());
+    out << ',' << model::to_string(s.stability);
+    for (double v : s.eigenvalues) out << ',' << csv_number(v);
+    for (double v : s.roll_pitch_yaw_deg) out << ',' << csv_number(v);
+    for (int c = 0; c < 3; ++c) out << ',' << csv_number(s.center_of_mass(c));
+    out << '\n';
+}
+
+}  // namespace
+
 void write_solutions_csv(std::ostream& out, std::vector<model::ReportedSolution> solutions) {
     sort_by_point(solutions);
     out << solutions_csv_header() << '\n';
-    for (std::size_t k = 0; k < solutions.size(); ++k) {
-        const model::ReportedSolution& s = solutions[k];
-        out << k + 1;
-        for (double v : s.point) out << ',' << csv_number(v);
-        out << ',' << solve::to_string(s.status) << ',' << csv_number(s.width) << ',' << csv_number(s.residual);
-        for (const interval::Interval& e : s.enclosure) out << ',' << csv_number(e.lo()) << ',' << csv_number(e.hi());
-        out << ',' << model::to_string(s.stability);
-        for (double v : s.eigenvalues) out << ',' << csv_number(v);
-        for (double v : s.roll_pitch_yaw_deg) out << ',' << csv_number(v);
-        for (int c = 0; c < 3; ++c) out << ',' << csv_number(s.center_of_mass(c));
-        out << '\n';
+    for (std::size_t k = 0; k < solutions.size(); ++k) write_row(out, k + 1, solutions[k]);
+}
+
+void write_batch_solutions_csv(std::ostream& out, const std::vector<std::vector<model::ReportedSolution>>& solutions,
+                               const std::vector<std::array<double, 3>>& lengths) {
+    out << "instance,rho1,rho2,rho3," << solutions_csv_header() << '\n';
+    for (std::size_t i = 0; i < solutions.size(); ++i) {
+        std::vector<model::ReportedSolution> sorted = solutions[i];
+        sort_by_point(sorted);
+        for (std::size_t k = 0; k < sorted.size(); ++k) {
+            out << i << ',' << csv_number(lengths[i][0]) << ',' << csv_number(lengths[i][1]) << ','
+                << csv_number(lengths[i][2]) << ',';
+            write_row(out, k + 1, sorted[k]);
+        }
     }
 }
 

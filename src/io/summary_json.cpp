@@ -1,5 +1,7 @@
 #include "cdpr/io/summary_json.hpp"
 
+#include "cdpr/io/solutions_csv.hpp"
+
 namespace cdpr::io {
 
 namespace {
@@ -54,9 +56,34 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
                          {"master_s_per_job", run.master_s_per_job},
                          {"ranks", ranks}};
     }
+    if (!run.instances.empty()) {
+        nlohmann::ordered_json list = nlohmann::ordered_json::array();
+        for (std::size_t k = 0; k < run.instances.size(); ++k) {
+            const InstanceSummary& i = run.instances[k];
+            list.push_back({{"instance", k},
+                            {"lengths", i.lengths},
+                            {"status", i.status},
+                            {"solutions", i.certified + i.uncertain},
+                            {"certified", i.certified},
+                            {"uncertain", i.uncertain},
+                            {"boxes", i.boxes},
+                            {"pending_boxes", i.pending_boxes}});
+        }
+        j["instances"] = {{"count", run.instances.size()}, {"file", "instances.csv"}, {"list", list}};
+    }
     j["config"] = run.config;
     j["provenance"] = provenance;
     return j;
+}
+
+void write_instances_csv(std::ostream& out, const std::vector<InstanceSummary>& instances) {
+    out << "instance,rho1,rho2,rho3,status,solutions,certified,uncertain,boxes,pending_boxes\n";
+    for (std::size_t k = 0; k < instances.size(); ++k) {
+        const InstanceSummary& i = instances[k];
+        out << k << ',' << csv_number(i.lengths[0]) << ',' << csv_number(i.lengths[1]) << ',' << csv_number(i.lengths[2])
+            << ',' << i.status << ',' << i.certified + i.uncertain << ',' << i.certified << ',' << i.uncertain << ','
+            << i.boxes << ',' << i.pending_boxes << '\n';
+    }
 }
 
 }  // namespace cdpr::io

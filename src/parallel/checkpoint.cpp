@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kMagic = "cdpr-dgp checkpoint 1\n";
+const std::string kMagic = "cdpr-dgp checkpoint 2\n";  // 1: one instance only, never released
 
 [[noreturn]] void fail(const fs::path& file, const std::string& what) {
     throw CheckpointError(file.string() + ": " + what);
@@ -47,7 +47,7 @@ std::size_t write_checkpoint(const fs::path& file, const Checkpoint& checkpoint)
     std::ostringstream payload(std::ios::binary);
     {
         boost::archive::binary_oarchive ar(payload);
-        ar << checkpoint.problem << checkpoint.config << checkpoint.state;
+        ar << checkpoint.problem << checkpoint.config << checkpoint.states;
     }
     const std::string body = payload.str();
     std::string bytes = kMagic + body;
@@ -100,7 +100,7 @@ Checkpoint read_checkpoint(const fs::path& file) {
     try {
         std::istringstream payload(body, std::ios::binary);
         boost::archive::binary_iarchive ar(payload);
-        ar >> c.problem >> c.config >> c.state;
+        ar >> c.problem >> c.config >> c.states;
     } catch (const std::exception& e) {
         fail(file, std::string("the checkpoint cannot be read (") + e.what() + ")");
     }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <memory>
 
 #include "cdpr/parallel/message_wait.hpp"
 #include "cdpr/parallel/protocol.hpp"
@@ -15,48 +16,72 @@ namespace mpi = boost::mpi;
 using Clock = std::chrono::steady_clock;
 
 namespace {
+
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// A box of the list with the instance it belongs to.
+struct Item {
+    std::uint32_t instance = 0;
+    interval::Box box;
+};
+
 }  // namespace
 
-ParallelResult run_master(const mpi::communicator& comm, const solve::System& system,
+ParallelResult run_master(const mpi::communicator& comm, const std::vector<const solve::System*>& systems,
                           const solve::SearchOptions& options, const MasterOptions& master,
-                          solve::DriveState start, const solve::DriveControl& control) {
+                          std::vector<solve::DriveState> starts, const solve::DriveControl& control) {
     using solve::StopReason;
     const auto t0 = Clock::now();
     const double cpu_at_start = process_cpu_seconds();
     const int workers = comm.size() - 1;
+    const std::size_t n = systems.size();
     ParallelResult out;
     out.ranks.resize(comm.size());
     for (int r = 0; r < comm.size(); ++r) out.ranks[r].rank = r;
     RankStats& me = out.ranks[0];
-    solve::DriveResult& drive = out.drive;
-    drive.stats = start.stats;
-    const std::uint64_t boxes_before = start.stats.boxes;
-    solve::SolutionSet found;
-    found.add(start.solutions);
-    std::vector<interval::Box> boxes = std::move(start.boxes);
-    std::reverse(boxes.begin(), boxes.end());  // a stack: back() is next
-    std::map<std::uint64_t, interval::Box> in_flight_boxes;  // job id -> box, for checkpoints
-    std::map<std::uint64_t, JobRecord> in_flight_records;    // job id -> its trace so far
-    auto state = [&] {
-        solve::DriveState s{{}, found.sorted(), drive.stats};
-        for (const auto& [id, box] : in_flight_boxes) s.boxes.push_back(box);
-        s.boxes.insert(s.boxes.end(), boxes.rbegin(), boxes.rend());
+    StopReason stopped_by = StopReason::None;
+
+    std::vector<solve::SolutionSet> found(n);
+    std::vector<solve::SearchStats> stats(n);
+    std::uint64_t boxes_before = 0, boxes_done = 0;
+    std::vector<Item> list;  // a stack: back() is next; the first instance's first box on top
+    for (std::size_t k = n; k-- > 0;) {
+        found[k].add(starts[k].solutions);
+        stats[k] = starts[k].stats;
+        boxes_before += stats[k].boxes;
+        for (auto it = starts[k].boxes.rbegin(); it != starts[k].boxes.rend(); ++it)
+            list.push_back({static_cast<std::uint32_t>(k), *it});
+    }
+    std::map<std::uint64_t, Item> in_flight_items;        // job id -> its box, for checkpoints
+    std::map<std::uint64_t, JobRecord> in_flight_records;  // job id -> its trace so far
+    auto states = [&] {
+        std::vector<solve::DriveState> s(n);
+        for (std::size_t k = 0; k < n; ++k) s[k].solutions = found[k].sorted(), s[k].stats = stats[k];
+        for (const auto& [id, item] : in_flight_items) s[item.instance].boxes.push_back(item.box);
+        for (auto it = list.rbegin(); it != list.rend(); ++it) s[it->instance].boxes.push_back(it->box);
         return s;
     };
     auto interrupted = [&] { return control.interrupted && control.interrupted(); };
+    auto solutions_so_far = [&] {
+        std::size_t s = 0;
+        for (const auto& f : found) s += f.size();
+        return s;
+    };
 
-    // Split the domain until every worker can be fed (with the same Search the workers run).
-    solve::Search search(system, options);
+    // Split until every worker can be fed (with the Search the workers run).
+    std::vector<std::unique_ptr<solve::Search>> searches(n);
     const std::size_t wanted = static_cast<std::size_t>(workers) * master.boxes_per_worker;
-    while (!boxes.empty() && boxes.size() < wanted && !interrupted()) {
-        const interval::Box box = boxes.back();
-        boxes.pop_back();
-        solve::SearchResult r = search.run(box, wanted);
+    while (!list.empty() && list.size() < wanted && !interrupted()) {
+        const Item item = list.back();
+        list.pop_back();
+        std::unique_ptr<solve::Search>& search = searches[item.instance];
+        if (!search) search = std::make_unique<solve::Search>(*systems[item.instance], options);
+        solve::SearchResult r = search->run(item.box, wanted);
         me.boxes += r.stats.boxes;
-        drive.stats += r.stats;
-        found.add(r.solutions);
-        for (const auto& b : r.residual) boxes.push_back(b);
+        boxes_done += r.stats.boxes;
+        stats[item.instance] += r.stats;
+        found[item.instance].add(r.solutions);
+        for (const auto& b : r.residual) list.push_back({item.instance, b});
     }
 
     std::vector<int> in_flight(comm.size(), 0);
@@ -70,41 +95,42 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::System& sy
     for (;;) {
         const auto busy_from = Clock::now();
         // Once stopped, send nothing more and collect what is out.
-        if (drive.stopped_by == StopReason::None) {
+        if (stopped_by == StopReason::None) {
             if (interrupted()) {
-                drive.stopped_by = StopReason::Interrupted;
-                if (control.on_checkpoint) control.on_checkpoint(state());  // in case the drain is cut short
+                stopped_by = StopReason::Interrupted;
+                if (control.on_checkpoint) control.on_checkpoint(states());  // in case the drain is cut short
                 for (int w = 1; w <= workers; ++w) {
                     comm.send(w, kAbort);
                     ++me.messages_sent;
                 }
             } else if (seconds_since(t0) >= control.limits.max_time_s) {
-                drive.stopped_by = StopReason::MaxTime;
-            } else if (drive.stats.boxes - boxes_before >= control.limits.max_boxes) {
-                drive.stopped_by = StopReason::MaxBoxes;
+                stopped_by = StopReason::MaxTime;
+            } else if (boxes_done >= control.limits.max_boxes) {
+                stopped_by = StopReason::MaxBoxes;
             }
         }
         // Feed every worker up to its quota, taking boxes depth first.
-        for (int w = 1; w <= workers && drive.stopped_by == StopReason::None; ++w) {
-            while (in_flight[w] < master.jobs_in_flight && !boxes.empty()) {
+        for (int w = 1; w <= workers && stopped_by == StopReason::None; ++w) {
+            while (in_flight[w] < master.jobs_in_flight && !list.empty()) {
                 // A short list starves the workers: then send short jobs, whose residual boxes
                 // come back soon and refill it.
-                const bool short_list = boxes.size() < static_cast<std::size_t>(workers * master.jobs_in_flight);
+                const bool short_list = list.size() < static_cast<std::size_t>(workers * master.jobs_in_flight);
                 const std::uint64_t budget = short_list ? std::max<std::uint64_t>(1, master.bisections_per_job / 10)
                                                         : master.bisections_per_job;
-                Job job{next_id++, boxes.back(), budget};
-                boxes.pop_back();
-                if (found.covers(job.box)) continue;
+                const Item item = list.back();
+                list.pop_back();
+                if (found[item.instance].covers(item.box)) continue;
+                const Job job{next_id++, item.instance, item.box, budget};
                 mpi::packed_oarchive archive(comm);
                 archive << job;
                 comm.send(w, kJob, archive);
                 ++me.messages_sent;
                 me.bytes_sent += archive.size();
-                in_flight_boxes.emplace(job.id, job.box);
+                in_flight_items.emplace(job.id, item);
                 if (master.trace) {
                     JobRecord rec;
-                    rec.id = job.id, rec.worker = w, rec.budget = budget, rec.sent_s = seconds_since(t0);
-                    rec.job_bytes = archive.size();
+                    rec.id = job.id, rec.worker = w, rec.instance = job.instance, rec.budget = budget;
+                    rec.sent_s = seconds_since(t0), rec.job_bytes = archive.size();
                     in_flight_records.emplace(job.id, rec);
                 }
                 ++in_flight[w];
@@ -115,20 +141,21 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::System& sy
         if (total_in_flight == 0) break;  // list empty (or stopped) and nothing out
 
         const auto idle_from = Clock::now();
-        const bool watch = drive.stopped_by == StopReason::None && control.interrupted;
+        const bool watch = stopped_by == StopReason::None && control.interrupted;
         const std::optional<mpi::status> st = waiter.wait(comm, mpi::any_source, [&] { return watch && interrupted(); });
         me.idle_s += seconds_since(idle_from);
         if (!st) continue;  // interrupted while waiting: handled at the top
         const auto handle_from = Clock::now();
         Result r;
         comm.recv(st->source(), kResult, r);
-        in_flight_boxes.erase(r.id);
+        in_flight_items.erase(r.id);
         --in_flight[st->source()];
         --total_in_flight;
         ++me.jobs;
-        drive.stats += r.stats;
-        found.add(r.solutions);
-        for (auto it = r.residual.begin(); it != r.residual.end(); ++it) boxes.push_back(*it);
+        stats[r.instance] += r.stats;
+        boxes_done += r.stats.boxes;
+        found[r.instance].add(r.solutions);
+        for (const auto& b : r.residual) list.push_back({r.instance, b});
         const double handled = seconds_since(handle_from);
         handling_s += handled;
         me.busy_s += handled;
@@ -146,13 +173,13 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::System& sy
 
         if (control.on_progress && seconds_since(t0) >= next_report) {
             next_report = seconds_since(t0) + control.progress_interval_s;
-            solve::Progress p{drive.stats.boxes, boxes.size(), found.size(), seconds_since(t0)};
+            solve::Progress p{boxes_before + boxes_done, list.size(), solutions_so_far(), seconds_since(t0)};
             p.busy_workers = 0;
             for (int w = 1; w <= workers; ++w) p.busy_workers += in_flight[w] > 0;
             control.on_progress(p);
         }
-        if (control.on_checkpoint && drive.stopped_by == StopReason::None && seconds_since(t0) >= next_checkpoint) {
-            control.on_checkpoint(state());
+        if (control.on_checkpoint && stopped_by == StopReason::None && seconds_since(t0) >= next_checkpoint) {
+            control.on_checkpoint(states());
             next_checkpoint = seconds_since(t0) + control.checkpoint_interval_s;
         }
     }
@@ -168,10 +195,19 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::System& sy
         out.ranks[st.source()] = s;
     }
     me.cpu_s = process_cpu_seconds() - cpu_at_start;
-    if (boxes.empty()) drive.stopped_by = StopReason::None;  // what was out finished the search
-    drive.pending.assign(boxes.rbegin(), boxes.rend());
-    drive.solutions = found.sorted();
-    drive.solve_s = seconds_since(t0);
+    solve::BatchResult& batch = out.batch;
+    batch.stopped_by = list.empty() ? StopReason::None : stopped_by;  // what was out may have finished it
+    batch.solve_s = seconds_since(t0);
+    const std::vector<solve::DriveState> final_states = states();
+    for (std::size_t k = 0; k < n; ++k) {
+        solve::DriveResult r;
+        r.solutions = final_states[k].solutions;
+        r.pending = final_states[k].boxes;
+        r.stats = stats[k];
+        r.stopped_by = r.pending.empty() ? StopReason::None : batch.stopped_by;
+        r.solve_s = batch.solve_s;
+        batch.instances.push_back(std::move(r));
+    }
     out.master_s_per_job = me.jobs ? handling_s / static_cast<double>(me.jobs) : 0.0;
     return out;
 }

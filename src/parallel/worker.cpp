@@ -2,6 +2,7 @@
 
 #include <boost/mpi/packed_oarchive.hpp>
 #include <chrono>
+#include <memory>
 
 #include "cdpr/parallel/message_wait.hpp"
 #include "cdpr/parallel/protocol.hpp"
@@ -37,8 +38,9 @@ solve::SearchResult run_job(const mpi::communicator& comm, solve::Search& search
 
 }  // namespace
 
-void run_worker(const mpi::communicator& comm, const solve::System& system, const solve::SearchOptions& options) {
-    solve::Search search(system, options);
+void run_worker(const mpi::communicator& comm, const std::vector<const solve::System*>& systems,
+                const solve::SearchOptions& options) {
+    std::vector<std::unique_ptr<solve::Search>> searches(systems.size());
     RankStats me;
     me.rank = comm.rank();
     const double cpu_at_start = process_cpu_seconds();
@@ -58,8 +60,10 @@ void run_worker(const mpi::communicator& comm, const solve::System& system, cons
         Job job;
         comm.recv(0, kJob, job);
         const auto busy_from = Clock::now();
-        solve::SearchResult r = run_job(comm, search, job);
-        Result result{job.id, std::move(r.residual), std::move(r.solutions), r.stats, 0.0};
+        std::unique_ptr<solve::Search>& search = searches.at(job.instance);
+        if (!search) search = std::make_unique<solve::Search>(*systems[job.instance], options);
+        solve::SearchResult r = run_job(comm, *search, job);
+        Result result{job.id, job.instance, std::move(r.residual), std::move(r.solutions), r.stats, 0.0};
         result.busy_s = std::chrono::duration<double>(Clock::now() - busy_from).count();
         me.busy_s += result.busy_s;
         ++me.jobs;

@@ -5,52 +5,87 @@
 
 namespace cdpr::solve {
 
+SerialDriver::SerialDriver(std::vector<const System*> systems, const SearchOptions& options)
+    : systems_(std::move(systems)) {
+    for (const System* s : systems_) searches_.push_back(std::make_unique<Search>(*s, options));
+}
+
 DriveResult SerialDriver::run(DriveState start, const DriveControl& control, std::uint64_t bisections_per_chunk) {
+    std::vector<DriveState> starts(systems_.size());
+    starts[0] = std::move(start);
+    BatchResult r = run_batch(std::move(starts), control, bisections_per_chunk);
+    r.instances[0].solve_s = r.solve_s;
+    return std::move(r.instances[0]);
+}
+
+BatchResult SerialDriver::run_batch(std::vector<DriveState> starts, const DriveControl& control,
+                                    std::uint64_t bisections_per_chunk) {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
     double next_report = control.progress_interval_s;
     double next_checkpoint = control.checkpoint_interval_s;
 
-    DriveResult out;
-    out.stats = start.stats;
-    const std::uint64_t boxes_before = start.stats.boxes;
-    SolutionSet found;
-    found.add(start.solutions);
-    // Depth first: the list is a stack (back = next), and a chunk's residual boxes go back on top
-    // in order.
-    std::vector<interval::Box> boxes = std::move(start.boxes);
-    std::reverse(boxes.begin(), boxes.end());
-    auto state = [&] {
-        DriveState s{boxes, found.sorted(), out.stats};
-        std::reverse(s.boxes.begin(), s.boxes.end());
-        return s;
-    };
-    while (!boxes.empty()) {
-        if (control.interrupted && control.interrupted()) out.stopped_by = StopReason::Interrupted;
-        else if (elapsed() >= control.limits.max_time_s) out.stopped_by = StopReason::MaxTime;
-        else if (out.stats.boxes - boxes_before >= control.limits.max_boxes) out.stopped_by = StopReason::MaxBoxes;
-        if (out.stopped_by != StopReason::None) break;
-        const interval::Box box = boxes.back();
-        boxes.pop_back();
-        if (found.covers(box)) continue;
-        SearchResult r = search_.run(box, bisections_per_chunk);
-        out.stats += r.stats;
-        found.add(r.solutions);
-        for (auto it = r.residual.begin(); it != r.residual.end(); ++it) boxes.push_back(*it);
-        if (control.on_progress && elapsed() >= next_report) {
-            next_report = elapsed() + control.progress_interval_s;
-            control.on_progress(Progress{out.stats.boxes, boxes.size(), found.size(), elapsed()});
+    BatchResult out;
+    out.instances.resize(starts.size());
+    std::uint64_t boxes_before = 0, boxes_done = 0;
+    std::size_t solutions_finished = 0;  // of the instances done
+    for (const DriveState& s : starts) boxes_before += s.stats.boxes;
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+        DriveResult& r = out.instances[k];
+        std::size_t later_boxes = 0;
+        for (std::size_t j = k + 1; j < starts.size(); ++j) later_boxes += starts[j].boxes.size();
+        r.stats = starts[k].stats;
+        SolutionSet found;
+        found.add(starts[k].solutions);
+        // Depth first: the list is a stack (back = next), and a chunk's residual boxes go back on
+        // top in order.
+        std::vector<interval::Box> boxes = std::move(starts[k].boxes);
+        std::reverse(boxes.begin(), boxes.end());
+        auto states = [&] {
+            std::vector<DriveState> all;
+            for (std::size_t j = 0; j < k; ++j) all.push_back(out.instances[j].state());
+            all.push_back({{boxes.rbegin(), boxes.rend()}, found.sorted(), r.stats});
+            for (std::size_t j = k + 1; j < starts.size(); ++j) all.push_back(starts[j]);
+            return all;
+        };
+        while (!boxes.empty() && out.stopped_by == StopReason::None) {
+            if (control.interrupted && control.interrupted()) out.stopped_by = StopReason::Interrupted;
+            else if (elapsed() >= control.limits.max_time_s) out.stopped_by = StopReason::MaxTime;
+            else if (boxes_done >= control.limits.max_boxes) out.stopped_by = StopReason::MaxBoxes;
+            if (out.stopped_by != StopReason::None) break;
+            const interval::Box box = boxes.back();
+            boxes.pop_back();
+            if (found.covers(box)) continue;
+            SearchResult sr = searches_[k]->run(box, bisections_per_chunk);
+            r.stats += sr.stats;
+            boxes_done += sr.stats.boxes;
+            found.add(sr.solutions);
+            for (auto it = sr.residual.begin(); it != sr.residual.end(); ++it) boxes.push_back(*it);
+            if (control.on_progress && elapsed() >= next_report) {
+                next_report = elapsed() + control.progress_interval_s;
+                control.on_progress(Progress{boxes_before + boxes_done, boxes.size() + later_boxes,
+                                             solutions_finished + found.size(), elapsed()});
+            }
+            if (control.on_checkpoint && elapsed() >= next_checkpoint) {
+                control.on_checkpoint(states());
+                next_checkpoint = elapsed() + control.checkpoint_interval_s;
+            }
         }
-        if (control.on_checkpoint && elapsed() >= next_checkpoint) {
-            control.on_checkpoint(state());
-            next_checkpoint = elapsed() + control.checkpoint_interval_s;
+        r.solutions = found.sorted();
+        r.pending.assign(boxes.rbegin(), boxes.rend());
+        r.stopped_by = r.pending.empty() ? StopReason::None : out.stopped_by;
+        solutions_finished += r.solutions.size();
+        if (out.stopped_by != StopReason::None) {  // the instances not reached keep their start
+            for (std::size_t j = k + 1; j < starts.size(); ++j) {
+                out.instances[j] = {starts[j].solutions, starts[j].boxes, starts[j].stats, StopReason::None, 0.0};
+                if (!starts[j].boxes.empty()) out.instances[j].stopped_by = out.stopped_by;
+            }
+            break;
         }
     }
-    out.solutions = found.sorted();
-    out.pending = std::move(boxes);
-    std::reverse(out.pending.begin(), out.pending.end());
     out.solve_s = elapsed();
+    for (DriveResult& r : out.instances) r.solve_s = out.solve_s;
     return out;
 }
 

@@ -2,6 +2,7 @@
 // gives a one-line error naming the file, the line and the key.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <fstream>
 #include <string>
 #include <unistd.h>
@@ -216,6 +217,20 @@ TEST_CASE("bad configs give one-line errors with file, line and key", "[io][conf
         {"empty file", "", "bad.yaml:1: top level: the file is empty"},
         {"a list at the top", "- 1\n- 2\n", "bad.yaml:1: top level: expected a map with keys robot, cables, search, solver, parallel, checkpoint, got a list of 2 items"},
         {"two documents", joined(kValid) + "---\n" + joined(kValid), "bad.yaml:1: top level: the file holds 2 YAML documents"},
+        {"lengths and batch", variant(7, "  lengths: [7.5, 10.0, 9.5]\n  batch: {lengths: [[1, 2, 3]]}"),
+         "bad.yaml:7: cables: give either lengths (one instance) or batch (several), not both"},
+        {"batch with neither list nor grid", variant(7, "  batch: {}"), "bad.yaml:7: cables.batch: expected lengths: [[r1, r2, r3], ...] or grid:"},
+        {"batch list of a bad triple", variant(7, "  batch: {lengths: [[7.5, 10, 9.5], [7.5, 10]]}"),
+         "bad.yaml:7: cables.batch.lengths[1]: expected a list of 3 cable lengths, got a list of 2 items"},
+        {"batch length not positive", variant(7, "  batch: {lengths: [[7.5, 0, 9.5]]}"), "cables.batch.lengths[0][1]: must be > 0"},
+        {"empty batch list", variant(7, "  batch: {lengths: []}"), "bad.yaml:7: cables.batch.lengths: expected a non-empty list"},
+        {"grid axis missing", variant(7, "  batch: {grid: {rho1: [7, 8, 2], rho2: [10, 10, 1]}}"), "cables.batch.grid.rho3: missing required key"},
+        {"grid count zero", variant(7, "  batch: {grid: {rho1: [7, 8, 0], rho2: [10, 10, 1], rho3: [9, 9, 1]}}"),
+         "cables.batch.grid.rho1[2]: expected a whole number >= 1"},
+        {"grid count one with a range", variant(7, "  batch: {grid: {rho1: [7, 8, 1], rho2: [10, 10, 1], rho3: [9, 9, 1]}}"),
+         "cables.batch.grid.rho1: count 1 needs from == to"},
+        {"grid too large", variant(7, "  batch: {grid: {rho1: [7, 8, 100], rho2: [10, 11, 100], rho3: [9, 10, 100]}}"),
+         "cables.batch.grid: the grid has more than 100000 instances"},
         {"zero checkpoint interval", joined(kValid) + "checkpoint:\n  interval: 0\n", "bad.yaml:20: checkpoint.interval: must be > 0, got '0'"},
         {"misspelt checkpoint key", joined(kValid) + "checkpoint:\n  intervall: 5\n",
          "bad.yaml:20: checkpoint.intervall: unknown key (did you mean 'interval'?)"},
@@ -313,4 +328,24 @@ TEST_CASE("the checkpoint section loads, and a problem's identity ignores how it
     const Config finer = load_config(dir.write("d.yaml", variant(13, "  epsilon: 1.0e-3")));
     CHECK(cdpr::io::first_difference(cdpr::io::problem_identity(plain), cdpr::io::problem_identity(finer)) ==
           "solver.epsilon");
+}
+
+TEST_CASE("a batch of cable lengths loads as a list or a grid", "[io][config]") {
+    TempDir dir;
+    const Config list = load_config(dir.write("l.yaml", variant(7, "  batch: {lengths: [[7.5, 10, 9.5], [7.6, 10.1, 9.4]]}")));
+    CHECK(list.batch);
+    REQUIRE(list.lengths.size() == 2);
+    CHECK(list.lengths[1] == std::array<double, 3>{7.6, 10.1, 9.4});
+    CHECK(list.instance(1).instance.lengths == std::array<double, 3>{7.6, 10.1, 9.4});
+    CHECK(list.spec.instance.lengths == std::array<double, 3>{7.5, 10, 9.5});
+    const Config grid =
+        load_config(dir.write("g.yaml", variant(7, "  batch: {grid: {rho1: [7, 8, 3], rho2: [10, 10, 1], rho3: [9, 9.5, 2]}}")));
+    REQUIRE(grid.lengths.size() == 6);
+    CHECK(grid.lengths[0] == std::array<double, 3>{7, 10, 9});
+    CHECK(grid.lengths[1] == std::array<double, 3>{7, 10, 9.5});
+    CHECK(grid.lengths[2] == std::array<double, 3>{7.5, 10, 9});
+    CHECK(grid.lengths[5] == std::array<double, 3>{8, 10, 9.5});
+    const Config single = load_config(dir.write("s.yaml", joined(kValid)));
+    CHECK_FALSE(single.batch);
+    CHECK(single.lengths.size() == 1);
 }

@@ -62,7 +62,7 @@ std::vector<solve::DriveState> snapshots_of_a_full_run(solve::DriveResult& full)
     std::vector<solve::DriveState> all;
     solve::DriveControl control;
     control.checkpoint_interval_s = 0.0;
-    control.on_checkpoint = [&](const solve::DriveState& s) { all.push_back(s); };
+    control.on_checkpoint = [&](const std::vector<solve::DriveState>& s) { all.push_back(s.at(0)); };
     solve::SerialDriver driver(example2().system(), {});
     full = driver.run({{example2().canonical_domain()}, {}, {}}, control);
     return all;
@@ -78,21 +78,23 @@ TEST_CASE("a checkpoint file holds the search state exactly", "[parallel]") {
     const solve::DriveState& mid = snaps[snaps.size() / 2];
     REQUIRE_FALSE(mid.boxes.empty());
     const fs::path file = dir.path / "sub" / "run.checkpoint";  // the folder is made
-    const std::size_t bytes = parallel::write_checkpoint(file, {"{\"problem\":2}", "ex2.yaml", mid});
+    const std::size_t bytes = parallel::write_checkpoint(file, {"{\"problem\":2}", "ex2.yaml", {mid, mid}});
     CHECK(bytes == fs::file_size(file));
     const parallel::Checkpoint back = parallel::read_checkpoint(file);
     CHECK(back.problem == "{\"problem\":2}");
     CHECK(back.config == "ex2.yaml");
-    REQUIRE(back.state.boxes.size() == mid.boxes.size());
-    for (std::size_t k = 0; k < mid.boxes.size(); ++k) CHECK(same_box(back.state.boxes[k], mid.boxes[k]));
-    REQUIRE(back.state.solutions.size() == mid.solutions.size());
+    REQUIRE(back.states.size() == 2);
+    const solve::DriveState& state = back.states[1];
+    REQUIRE(state.boxes.size() == mid.boxes.size());
+    for (std::size_t k = 0; k < mid.boxes.size(); ++k) CHECK(same_box(state.boxes[k], mid.boxes[k]));
+    REQUIRE(state.solutions.size() == mid.solutions.size());
     for (std::size_t k = 0; k < mid.solutions.size(); ++k) {
-        CHECK(same_box(back.state.solutions[k].enclosure, mid.solutions[k].enclosure));
-        CHECK(same_box(back.state.solutions[k].unique_region, mid.solutions[k].unique_region));
-        CHECK(back.state.solutions[k].point == mid.solutions[k].point);
+        CHECK(same_box(state.solutions[k].enclosure, mid.solutions[k].enclosure));
+        CHECK(same_box(state.solutions[k].unique_region, mid.solutions[k].unique_region));
+        CHECK(state.solutions[k].point == mid.solutions[k].point);
     }
-    CHECK(back.state.stats.boxes == mid.stats.boxes);
-    CHECK(back.state.stats.certified == mid.stats.certified);
+    CHECK(state.stats.boxes == mid.stats.boxes);
+    CHECK(state.stats.certified == mid.stats.certified);
     // Nothing but the checkpoint is left in the folder (no temporary file).
     CHECK(std::distance(fs::directory_iterator(dir.path / "sub"), fs::directory_iterator()) == 1);
 }
@@ -101,7 +103,7 @@ TEST_CASE("a damaged, truncated, foreign or missing checkpoint is refused", "[pa
     TempDir dir;
     const fs::path file = dir.path / "run.checkpoint";
     solve::DriveState state{{example2().canonical_domain()}, {}, {}};
-    parallel::write_checkpoint(file, {"p", "c", state});
+    parallel::write_checkpoint(file, {"p", "c", {state}});
     const std::string good = read_bytes(file);
     std::mt19937_64 rng(7);
     for (int trial = 0; trial < 50; ++trial) {
@@ -125,9 +127,9 @@ TEST_CASE("a checkpoint that cannot be written leaves the old one", "[parallel]"
     const fs::path blocker = dir.path / "file";
     write_bytes(blocker, "x");
     solve::DriveState state{{example2().canonical_domain()}, {}, {}};
-    CHECK_THROWS_AS(parallel::write_checkpoint(blocker / "run.checkpoint", {"p", "c", state}), parallel::CheckpointError);
+    CHECK_THROWS_AS(parallel::write_checkpoint(blocker / "run.checkpoint", {"p", "c", {state}}), parallel::CheckpointError);
     const fs::path file = dir.path / "run.checkpoint";
-    parallel::write_checkpoint(file, {"p", "c", state});
+    parallel::write_checkpoint(file, {"p", "c", {state}});
     fs::create_directory(dir.path / ("run.checkpoint.tmp-" + std::to_string(::getpid())));  // the temporary cannot be made
     CHECK_THROWS_AS(parallel::write_checkpoint(file, {"q", "c", {}}), parallel::CheckpointError);
     CHECK(parallel::read_checkpoint(file).problem == "p");
@@ -144,9 +146,9 @@ TEST_CASE("a run resumed from any checkpoint it saved ends with the uninterrupte
         const std::size_t k = rng() % snaps.size();
         INFO("resumed from checkpoint " << k << " of " << snaps.size());
         const fs::path file = dir.path / "run.checkpoint";
-        parallel::write_checkpoint(file, {"p", "c", snaps[k]});
+        parallel::write_checkpoint(file, {"p", "c", {snaps[k]}});
         solve::SerialDriver driver(example2().system(), {});
-        const solve::DriveResult resumed = driver.run(parallel::read_checkpoint(file).state);
+        const solve::DriveResult resumed = driver.run(parallel::read_checkpoint(file).states.at(0));
         CHECK(resumed.complete());
         CHECK(same_solutions(resumed.solutions, full.solutions, 1e-9));
         CHECK(resumed.stats.boxes >= snaps[k].stats.boxes);

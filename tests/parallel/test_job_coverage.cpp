@@ -246,9 +246,9 @@ TEST_CASE("Job, Result and RankStats survive binary and text archives unchanged"
     REQUIRE(r.residual.size() > 5);
     r.solutions.insert(r.solutions.end(), known.begin(), known.begin() + 2);
 
-    parallel::Job job{17, around, 1000};
+    parallel::Job job{17, 4, around, 1000};
     job.box[3] = {-0.0, 0.1};  // a signed zero must stay a signed zero
-    parallel::Result result{42, r.residual, r.solutions, r.stats, 0.125};
+    parallel::Result result{42, 4, r.residual, r.solutions, r.stats, 0.125};
     solve::Solution uncertain;
     uncertain.status = solve::SolutionStatus::Uncertain;
     uncertain.enclosure = uncertain.unique_region = known[1].enclosure;
@@ -261,11 +261,13 @@ TEST_CASE("Job, Result and RankStats survive binary and text archives unchanged"
     SECTION("binary archives") {
         const auto j = round_trip<boost::archive::binary_oarchive, boost::archive::binary_iarchive>(job);
         CHECK(j.id == 17);
+        CHECK(j.instance == 4);
         CHECK(j.budget == 1000);
         CHECK(same_box(j.box, job.box));
         CHECK(std::signbit(j.box[3].lo()));
         const auto back = round_trip<boost::archive::binary_oarchive, boost::archive::binary_iarchive>(result);
         CHECK(back.id == 42);
+        CHECK(back.instance == 4);
         CHECK(same_bits(back.busy_s, 0.125));
         CHECK(same_stats(back.stats, result.stats));
         REQUIRE(back.residual.size() == result.residual.size());
@@ -296,7 +298,7 @@ TEST_CASE("Job, Result and RankStats survive binary and text archives unchanged"
         for (std::size_t k = 0; k < back.solutions.size(); ++k) CHECK(same_solution(back.solutions[k], result.solutions[k]));
     }
     SECTION("an empty result (a job that found nothing and left nothing)") {
-        const parallel::Result none{5, {}, {}, {}, 0.0};
+        const parallel::Result none{5, 0, {}, {}, {}, 0.0};
         const auto back = round_trip<boost::archive::binary_oarchive, boost::archive::binary_iarchive>(none);
         CHECK(back.id == 5);
         CHECK(back.residual.empty());

@@ -2,6 +2,7 @@
 // The YAML configuration of one run (README "Configuration"), loaded with full validation.
 // Every error is a ConfigError whose message is one line: `<file>:<line>: <key path>: <what>`.
 #include <filesystem>
+#include <array>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -30,7 +31,10 @@ struct CheckpointOptions {
 struct Config {
     std::string name;                 // the file's stem: results go to results/<name>/
     std::filesystem::path path;       // as given
-    model::ProblemSpec spec;
+    model::ProblemSpec spec;          // its instance's lengths: the first of `lengths`
+    // The cable lengths of each instance: one (cables.lengths) or a batch (cables.batch).
+    std::vector<std::array<double, 3>> lengths;
+    bool batch = false;
     std::string formulation = "R1";
     solve::SearchOptions options;
     solve::Limits limits;
@@ -43,6 +47,8 @@ struct Config {
     // (`search.domain.x1: ...`), else `<file>: <message>`: locates errors found after loading,
     // e.g. by model::DgpProblem.
     std::string locate(const std::string& message) const;
+    // The problem of instance k (the spec with its cable lengths).
+    model::ProblemSpec instance(std::size_t k) const;
 };
 
 // Throws ConfigError (missing or unreadable file, YAML syntax, unknown keys, wrong types or

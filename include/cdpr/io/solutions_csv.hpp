@@ -4,6 +4,9 @@
 // Columns: id, the 12 coordinates, status, width, residual, then lo and hi of each coordinate,
 // then stability, eig1..eig3 (reduced Hessian, N/m), roll, pitch, yaw (degrees, about the base
 // frame's axes) and gx, gy, gz (G in the input frame, m). New columns are appended, never inserted.
+// A batch run's file has four more columns first: instance (from 0), rho1, rho2, rho3 (its cable
+// lengths); ids then count from 1 within each instance.
+#include <array>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -19,6 +22,9 @@ std::string solutions_csv_header();
 
 // Writes the header and the rows, sorted by point whatever the order given.
 void write_solutions_csv(std::ostream& out, std::vector<model::ReportedSolution> solutions);
+// A batch: the solutions of instance k (sorted by point) have cable lengths lengths[k].
+void write_batch_solutions_csv(std::ostream& out, const std::vector<std::vector<model::ReportedSolution>>& solutions,
+                               const std::vector<std::array<double, 3>>& lengths);
 
 // A double with 17 significant digits (round-trip), as in every CSV this tool writes.
 std::string csv_number(double v);

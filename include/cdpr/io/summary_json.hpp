@@ -1,8 +1,11 @@
 #pragma once
 // summary.json (schema 1): what was run, how it ended and how long it took. Top-level keys:
 // schema, status, counts, stats, time, domain, checkpoint, config, provenance, pending (only
-// when a limit or a signal stopped the run) and parallel (only when more than one rank ran).
+// when a limit or a signal stopped the run), parallel (only when more than one rank ran) and
+// instances (batch runs: one entry per instance; counts, stats and pending are the totals).
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -17,6 +20,15 @@
 namespace cdpr::io {
 
 inline constexpr int kSummarySchema = 1;
+
+// One instance of a batch run (summary.json "instances", instances.csv).
+struct InstanceSummary {
+    std::array<double, 3> lengths{};
+    std::string status;                      // complete | incomplete | interrupted
+    std::size_t certified = 0, uncertain = 0;
+    std::uint64_t boxes = 0;
+    std::size_t pending_boxes = 0;
+};
 
 struct RunSummary {
     std::string status = "complete";         // complete | incomplete | interrupted
@@ -37,7 +49,11 @@ struct RunSummary {
     std::vector<parallel::RankStats> ranks;
     parallel::MasterOptions parallel;
     double master_s_per_job = 0.0;
+    std::vector<InstanceSummary> instances;  // batch runs only
 };
+
+// instances.csv: instance, rho1, rho2, rho3, status, solutions, certified, uncertain, boxes, pending_boxes.
+void write_instances_csv(std::ostream& out, const std::vector<InstanceSummary>& instances);
 
 // `provenance` is the object to store under "provenance" (see provenance.hpp).
 nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::ordered_json& provenance);

@@ -1,9 +1,9 @@
 #pragma once
-// A checkpoint: the master's whole state (boxes still to search, the boxes of jobs in flight,
-// solutions, counters) saved so that `cdpr-dgp solve CONFIG --resume FILE` can go on with any
+// A checkpoint: the master's whole state (per instance of the batch: boxes still to search, the
+// boxes of jobs in flight, solutions, counters) saved so that `cdpr-dgp solve CONFIG --resume FILE` can go on with any
 // number of ranks and end with exactly the solutions of an uninterrupted run.
 //
-// File: the line "cdpr-dgp checkpoint 1\n", then a Boost.Serialization binary archive of the
+// File: the line "cdpr-dgp checkpoint 2\n", then a Boost.Serialization binary archive of the
 // Checkpoint, then the FNV-1a 64-bit hash of the archive's bytes (8 bytes, little end first),
 // so a damaged file is refused rather than half read. `problem` identifies the problem (the
 // caller's choice; cdpr-dgp stores io::problem_identity): a checkpoint of another is refused. Written atomically:
@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "cdpr/solve/drive_control.hpp"
 
@@ -25,7 +26,7 @@ public:
 struct Checkpoint {
     std::string problem;      // identifies the problem it belongs to
     std::string config;       // the config file it was written for, as given (for messages)
-    solve::DriveState state;
+    std::vector<solve::DriveState> states;  // one per instance
 };
 
 // Returns the file's size. Throws CheckpointError when the file cannot be written (the old one

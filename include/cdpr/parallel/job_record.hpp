@@ -8,6 +8,7 @@ namespace cdpr::parallel {
 struct JobRecord {
     std::uint64_t id = 0;
     int worker = 0;
+    std::uint32_t instance = 0;      // of a batch
     std::uint64_t budget = 0;        // bisections asked for
     double sent_s = 0.0;             // master's clock, from the start of the run
     double received_s = 0.0;         // when the master took the result

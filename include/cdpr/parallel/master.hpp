@@ -17,17 +17,19 @@
 namespace cdpr::parallel {
 
 struct ParallelResult {
-    solve::DriveResult drive;           // solutions, pending boxes, summed stats, why it stopped
+    solve::BatchResult batch;           // per instance: solutions, pending boxes, stats; why it stopped
     std::vector<RankStats> ranks;       // index = rank
     double master_s_per_job = 0.0;      // master's handling time per result
     std::vector<JobRecord> trace;       // one per job, in the order results came (MasterOptions::trace)
 };
 
-// Searches on from `start`. When control.interrupted() turns true the master saves a checkpoint
-// at once (list + boxes in flight), tells the workers to cut their jobs short (kAbort), collects
-// what they return and stops them.
-ParallelResult run_master(const boost::mpi::communicator& comm, const solve::System& system,
+// Searches the systems (a batch of instances; the workers were given the same list) on from
+// `starts` (one per system). The list holds the boxes of every instance, the first instance's
+// on top, so workers stay busy across instances. When control.interrupted() turns true the
+// master saves a checkpoint at once (list + boxes in flight), tells the workers to cut their
+// jobs short (kAbort), collects what they return and stops them.
+ParallelResult run_master(const boost::mpi::communicator& comm, const std::vector<const solve::System*>& systems,
                           const solve::SearchOptions& options, const MasterOptions& master,
-                          solve::DriveState start, const solve::DriveControl& control = {});
+                          std::vector<solve::DriveState> starts, const solve::DriveControl& control = {});
 
 }  // namespace cdpr::parallel

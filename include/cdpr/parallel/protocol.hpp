@@ -4,7 +4,8 @@
 // workers.
 //
 //   tag        direction        payload   meaning
-//   kJob       master -> worker Job       search this box for at most `budget` bisections
+//   kJob       master -> worker Job       search this box of system `instance` (of a batch; 0
+//                                         for a single problem) for at most `budget` bisections
 //   kResult    worker -> master Result    what is left of a job: residual boxes, solutions, stats
 //   kStop      master -> worker (none)    no more work: leave the worker loop
 //   kStats     worker -> master RankStats the worker's totals, its last message
@@ -32,17 +33,19 @@ enum Tag : int { kJob = 1, kResult = 2, kStop = 3, kStats = 4, kAbort = 5 };
 
 struct Job {
     std::uint64_t id = 0;
+    std::uint32_t instance = 0;
     interval::Box box;
     std::uint64_t budget = 0;  // bisections
 
     template <class Archive>
     void serialize(Archive& ar, unsigned /*version*/) {
-        ar & id & box & budget;
+        ar & id & instance & box & budget;
     }
 };
 
 struct Result {
     std::uint64_t id = 0;
+    std::uint32_t instance = 0;
     std::vector<interval::Box> residual;
     std::vector<solve::Solution> solutions;
     solve::SearchStats stats;
@@ -50,7 +53,7 @@ struct Result {
 
     template <class Archive>
     void serialize(Archive& ar, unsigned /*version*/) {
-        ar & id & residual & solutions & stats & busy_s;
+        ar & id & instance & residual & solutions & stats & busy_s;
     }
 };
 

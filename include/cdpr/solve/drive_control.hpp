@@ -1,8 +1,10 @@
 #pragma once
-// What a driver (serial, or the MPI master) is given besides the system: where to start, when to
-// stop, and whom to tell. The state of a search between chunks is a DriveState: the boxes still
-// to search and the solutions and counters so far; it is what a checkpoint saves and a resumed
-// run starts from. (serialize() needs boost/serialization/vector.hpp where it is used.)
+// What a driver (serial, or the MPI master) is given besides the systems: where to start, when
+// to stop, and whom to tell. A driver searches a batch of systems (instances; often just one).
+// The state of one instance's search between chunks is a DriveState: the boxes still to search
+// and the solutions and counters so far; the states of all instances are what a checkpoint
+// saves and a resumed run starts from. (serialize() needs boost/serialization/vector.hpp where
+// it is used.)
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -42,10 +44,11 @@ struct DriveControl {
     Limits limits;
     std::function<void(const Progress&)> on_progress;  // may be empty
     double progress_interval_s = 1.0;
-    // Called with the whole state about every checkpoint_interval_s seconds (may be empty); a
-    // driver that cannot stop at once when interrupted (the master waits for its workers) also
-    // calls it then. The final state is the caller's to save (DriveResult::state()).
-    std::function<void(const DriveState&)> on_checkpoint;
+    // Called with the whole state (one DriveState per instance) about every
+    // checkpoint_interval_s seconds (may be empty); a driver that cannot stop at once when
+    // interrupted (the master waits for its workers) also calls it then. The final state is the
+    // caller's to save (BatchResult::states()).
+    std::function<void(const std::vector<DriveState>&)> on_checkpoint;
     double checkpoint_interval_s = std::numeric_limits<double>::infinity();
     // Polled between chunks (e.g. a signal flag): true stops the run as a limit does, soon.
     std::function<bool()> interrupted;
@@ -62,6 +65,29 @@ struct DriveResult {
 
     bool complete() const { return stopped_by == StopReason::None; }
     DriveState state() const { return {pending, solutions, stats}; }
+};
+
+struct BatchResult {
+    std::vector<DriveResult> instances;  // one per system, in order; each stopped_by None when finished
+    StopReason stopped_by = StopReason::None;
+    double solve_s = 0.0;
+
+    bool complete() const { return stopped_by == StopReason::None; }
+    std::vector<DriveState> states() const {
+        std::vector<DriveState> s;
+        for (const DriveResult& r : instances) s.push_back(r.state());
+        return s;
+    }
+    SearchStats stats() const {
+        SearchStats t;
+        for (const DriveResult& r : instances) t += r.stats;
+        return t;
+    }
+    std::size_t pending() const {
+        std::size_t n = 0;
+        for (const DriveResult& r : instances) n += r.pending.size();
+        return n;
+    }
 };
 
 }  // namespace cdpr::solve
