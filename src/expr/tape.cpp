@@ -71,6 +71,14 @@ Tape::Tape(const Graph& g, const std::vector<Expr>& equations, int num_vars) : n
             if (in_cone[i]) cone_.push_back(i);
     }
     cone_begin_.push_back(static_cast<int>(cone_.size()));
+    std::vector<char> in_union(num_nodes(), 0);
+    union_begin_.push_back(0);
+    for (int e = 0; e < num_equations(); ++e) {
+        for (int k = cone_begin_[e]; k < cone_begin_[e + 1]; ++k) in_union[cone_[k]] = 1;
+        for (int i = 0; i < num_nodes(); ++i)
+            if (in_union[i]) union_.push_back(i);
+        union_begin_.push_back(static_cast<int>(union_.size()));
+    }
 }
 
 void Tape::prepare(Workspace& w) const {
@@ -105,9 +113,9 @@ inline bool root_ok(const Interval& x) { return x.hi() >= 0.0; }
 // equation gives no information on this box); Undefined: sqrt of negative numbers only (the
 // equation cannot hold on this box).
 template <class T, class Input>
-Tape::Forward Tape::forward(int e, const Input& x, T* v) const {
-    for (int k = cone_begin_[e]; k < cone_begin_[e + 1]; ++k) {
-        const int i = cone_[k];
+Tape::Forward Tape::forward(const int* first, const int* last, const Input& x, T* v) const {
+    for (const int* p = first; p != last; ++p) {
+        const int i = *p;
         switch (op_[i]) {
             case Op::Var: v[i] = x[a_[i]]; break;
             case Op::Const: v[i] = constant_of(T{}, const_[i], const_mid_[i]); break;
@@ -131,6 +139,19 @@ Tape::Forward Tape::forward(int e, const Input& x, T* v) const {
     return Forward::Ok;
 }
 
+template <class T, class Input>
+Tape::Forward Tape::forward(int e, const Input& x, T* v) const {
+    return forward(cone_.data() + cone_begin_[e], cone_.data() + cone_begin_[e + 1], x, v);
+}
+
+// Node values do not depend on which cone they are computed in, so on Ok every root holds what
+// forward(e, ...) would give. Otherwise (some division or root failed) callers fall back to the
+// per-equation passes, which tell which equations are affected.
+template <class T, class Input>
+Tape::Forward Tape::forward_rows(int rows, const Input& x, T* v) const {
+    return forward(union_.data() + union_begin_[rows - 1], union_.data() + union_begin_[rows], x, v);
+}
+
 Interval Tape::eval(int e, const Box& box, Workspace& w) const {
     switch (forward(e, box, w.v.data())) {
         case Forward::Ok: return w.v[roots_[e]];
@@ -138,6 +159,16 @@ Interval Tape::eval(int e, const Box& box, Workspace& w) const {
         case Forward::Undefined: break;
     }
     return Interval::empty();
+}
+
+void Tape::eval(const Box& box, Interval* f, Workspace& w, int rows) const {
+    const int m = rows < 0 ? num_equations() : rows;
+    if (m == 0) return;
+    if (forward_rows(m, box, w.v.data()) == Forward::Ok) {
+        for (int e = 0; e < m; ++e) f[e] = w.v[roots_[e]];
+        return;
+    }
+    for (int e = 0; e < m; ++e) f[e] = eval(e, box, w);
 }
 
 double Tape::eval(int e, const double* x, Workspace& w) const {
@@ -228,11 +259,13 @@ void Tape::jacobian(const double* x, double* f, double* J, Workspace& w, int row
 bool Tape::jacobian(const Box& box, Interval* f, Interval* J, Workspace& w, int rows) const {
     const int n = num_vars_, m = rows < 0 ? num_equations() : rows;
     std::fill(J, J + m * n, Interval(0.0));
+    if (m == 0) return true;
+    const bool shared = forward_rows(m, box, w.v.data()) == Forward::Ok;
     bool ok = true;
     for (int e = 0; e < m; ++e) {
         const int* first = cone_.data() + cone_begin_[e];
         const int* last = cone_.data() + cone_begin_[e + 1];
-        if (forward(e, box, w.v.data()) != Forward::Ok) {
+        if (!shared && forward(e, box, w.v.data()) != Forward::Ok) {
             f[e] = Interval::entire();
             ok = false;
             continue;

@@ -77,7 +77,7 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
     box.midpoint(m_);
     Box mbox(n);
     for (int i = 0; i < n; ++i) mbox[i] = Interval(m_[i]);
-    for (int e = 0; e < n; ++e) fm_[e] = tape_->eval(e, mbox, w);
+    tape_->eval(mbox, fm_.data(), w, n);
 
     // X - m lies in [-r_j, r_j] with r_j = mag(X_j - m_j) (m is the midpoint, so this loses
     // nothing but rounding), and then A (X - m) ⊂ ±|A| r for any interval matrix A: the sums below
@@ -111,29 +111,34 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
     for (int k = 0; k < n; ++k)
         for (int j = 0; j < n; ++j) {
             const Interval& v = J_[k * n + j];
-            Jm[j][k] = v.mid();  // stored transposed: the dot products below run over k
-            Jr[j][k] = interval::up(std::max(v.hi() - Jm[j][k], Jm[j][k] - v.lo()));
-            col_max[j] = std::max(col_max[j], std::fabs(Jm[j][k]));
+            Jm[k][j] = v.mid();
+            Jr[k][j] = interval::up(std::max(v.hi() - Jm[k][j], Jm[k][j] - v.lo()));
+            col_max[j] = std::max(col_max[j], std::fabs(Jm[k][j]));
         }
     for (int i = 0; i < n; ++i)
         for (int k = 0; k < n; ++k) {
             Ca[i][k] = std::fabs(C[i][k]);
             row_sum[i] += Ca[i][k];
         }
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            // P = (C Jm)_ij, A = (|C| Jr)_ij; |C| |Jm| <= row_sum_i col_max_j bounds the rounding
-            // term (it is scaled by g ~ 2^-48, so its looseness does not matter).
-            double P = 0.0, A = 0.0;
-            for (int k = 0; k < n; ++k) {
-                P += C[i][k] * Jm[j][k];
-                A += Ca[i][k] * Jr[j][k];
+    for (int i = 0; i < n; ++i) {
+        // P = (C Jm)_i., A = (|C| Jr)_i., accumulated row by row (over k, in order) so the loop
+        // over j vectorises; |C| |Jm| <= row_sum_i col_max_j bounds the rounding term (it is
+        // scaled by g ~ 2^-48, so its looseness does not matter).
+        double P[kMaxDim] = {}, A[kMaxDim] = {};
+        for (int k = 0; k < n; ++k) {
+            const double c = C[i][k], ca = Ca[i][k];
+            for (int j = 0; j < n; ++j) {
+                P[j] += c * Jm[k][j];
+                A[j] += ca * Jr[k][j];
             }
+        }
+        for (int j = 0; j < n; ++j) {
             const double B = row_sum[i] * col_max[j];
-            const double mid = (i == j ? 1.0 : 0.0) - P;
-            const double rad = (A + g * (1.0 + g) * B) * (1.0 + g) + 0x1p-52 * std::fabs(mid) + tiny;
+            const double mid = (i == j ? 1.0 : 0.0) - P[j];
+            const double rad = (A[j] + g * (1.0 + g) * B) * (1.0 + g) + 0x1p-52 * std::fabs(mid) + tiny;
             M_[i * n + j] = Interval(interval::down(mid - rad), interval::up(mid + rad));
         }
+    }
     for (int i = 0; i < n; ++i) {
         double cf = 0.0, cfa = 0.0, cfr = 0.0;  // C mid(f(m)), |C| |mid f(m)|, |C| rad f(m)
         for (int k = 0; k < n; ++k) {

@@ -34,6 +34,8 @@ public:
     // Enclosure of f_e over the box (entire if a division by an interval holding 0 occurs).
     interval::Interval eval(int e, const interval::Box& box, Workspace& w) const;
     double eval(int e, const double* x, Workspace& w) const;
+    // The same for the first `rows` equations at once into f (one pass over their shared nodes).
+    void eval(const interval::Box& box, interval::Interval* f, Workspace& w, int rows = -1) const;
 
     // HC4-revise: narrows `box` to the hull of the part of it where f_e = 0 can hold, by one
     // forward and one backward pass over the equation's cone. False when that part is empty.
@@ -52,7 +54,12 @@ public:
 private:
     enum class Forward { Ok, Unbounded, Undefined };
     template <class T, class Input>
+    Forward forward(const int* first, const int* last, const Input& x, T* v) const;
+    template <class T, class Input>
     Forward forward(int e, const Input& x, T* v) const;
+    // One forward pass over the union of the cones of equations [0, rows): each node once.
+    template <class T, class Input>
+    Forward forward_rows(int rows, const Input& x, T* v) const;
 
     int num_vars_ = 0;
     std::vector<Op> op_;
@@ -63,6 +70,9 @@ private:
     std::vector<int> roots_;
     std::vector<int> cone_begin_;    // cone of e: cone_[cone_begin_[e] .. cone_begin_[e+1])
     std::vector<int> cone_;
+    // Union of the cones of equations [0, m): union_[union_begin_[m - 1] .. union_begin_[m]), in order.
+    std::vector<int> union_begin_;
+    std::vector<int> union_;
 };
 
 }  // namespace cdpr::expr
