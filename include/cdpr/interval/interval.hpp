@@ -77,12 +77,22 @@ inline double times(double x, double y) {
 }
 }  // namespace detail
 
-inline Interval operator*(const Interval& a, const Interval& b) {
+namespace detail {
+inline Interval mul_min_max(double p1, double p2, double p3, double p4) {
     // RN is monotone, so min/max of the rounded products are the rounded min/max.
-    const double p1 = detail::times(a.lo(), b.lo()), p2 = detail::times(a.lo(), b.hi());
-    const double p3 = detail::times(a.hi(), b.lo()), p4 = detail::times(a.hi(), b.hi());
-    return {down(std::min(std::min(p1, p2), std::min(p3, p4))),
-            up(std::max(std::max(p1, p2), std::max(p3, p4)))};
+    return {down(std::min(std::min(p1, p2), std::min(p3, p4))), up(std::max(std::max(p1, p2), std::max(p3, p4)))};
+}
+}  // namespace detail
+
+inline Interval operator*(const Interval& a, const Interval& b) {
+    const double p1 = a.lo() * b.lo(), p2 = a.lo() * b.hi(), p3 = a.hi() * b.lo(), p4 = a.hi() * b.hi();
+    // A NaN product (0 * inf) makes the sum NaN; so can inf - inf, for which the slow path gives
+    // the same result as this one. One test off the data path instead of one per product.
+    const double s = (p1 + p2) + (p3 + p4);
+    if (s != s) [[unlikely]]
+        return detail::mul_min_max(detail::times(a.lo(), b.lo()), detail::times(a.lo(), b.hi()),
+                                   detail::times(a.hi(), b.lo()), detail::times(a.hi(), b.hi()));
+    return detail::mul_min_max(p1, p2, p3, p4);
 }
 // Scaling by a double: one product per bound.
 inline Interval operator*(double c, const Interval& a) {
