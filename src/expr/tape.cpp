@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cdpr/expr/derivative.hpp"
 #include "cdpr/interval/projections.hpp"
 
 namespace cdpr::expr {
@@ -11,34 +12,44 @@ namespace cdpr::expr {
 using interval::Box;
 using interval::Interval;
 
-Tape::Tape(const Graph& g, const std::vector<Expr>& equations, int num_vars) : num_vars_(num_vars) {
-    // Keep only the nodes some equation needs, renumbered in their (topological) order.
+Tape::Tape(const Graph& graph, const std::vector<Expr>& equations, int num_vars) : num_vars_(num_vars) {
+    for (const Expr& e : equations)
+        if (e.graph() != &graph) throw std::invalid_argument("tape: equation from another graph");
+    // The partial derivatives of every equation, built in a copy of the graph (so they share
+    // the equations' nodes), then kept on the tape with the equations.
+    Graph g = graph;
+    const int n = num_vars, m = static_cast<int>(equations.size());
+    std::vector<int> jac_ids(static_cast<std::size_t>(m) * n, kZeroDerivative);
+    for (int j = 0; j < n; ++j) {
+        std::vector<int> memo(graph.size(), kNotDifferentiated);
+        for (int e = 0; e < m; ++e) jac_ids[e * n + j] = derivative(g, equations[e].id(), j, memo);
+    }
+    // Keep only the nodes some root needs, renumbered in their (topological) order.
     std::vector<char> used(g.size(), 0);
     std::vector<int> stack;
-    for (const Expr& e : equations) {
-        if (e.graph() != &g) throw std::invalid_argument("tape: equation from another graph");
-        stack.push_back(e.id());
-    }
+    for (const Expr& e : equations) stack.push_back(e.id());
+    for (const int id : jac_ids)
+        if (id >= 0) stack.push_back(id);
     while (!stack.empty()) {
         const int id = stack.back();
         stack.pop_back();
         if (used[id]) continue;
         used[id] = 1;
-        const Node& n = g.node(id);
-        if (n.a >= 0) stack.push_back(n.a);
-        if (n.b >= 0) stack.push_back(n.b);
+        const Node& nd = g.node(id);
+        if (nd.a >= 0) stack.push_back(nd.a);
+        if (nd.b >= 0) stack.push_back(nd.b);
     }
     std::vector<int> slot(g.size(), -1);
     for (int id = 0; id < g.size(); ++id) {
         if (!used[id]) continue;
-        const Node& n = g.node(id);
-        if (n.op == Op::Var && n.var >= num_vars) throw std::invalid_argument("tape: variable index out of range");
+        const Node& nd = g.node(id);
+        if (nd.op == Op::Var && nd.var >= num_vars) throw std::invalid_argument("tape: variable index out of range");
         slot[id] = num_nodes();
-        op_.push_back(n.op);
-        a_.push_back(n.op == Op::Var ? n.var : (n.a >= 0 ? slot[n.a] : -1));
-        b_.push_back(n.b >= 0 ? slot[n.b] : -1);
-        const_.push_back(n.op == Op::Const ? n.value : Interval(0.0));
-        const_mid_.push_back(n.op == Op::Const ? n.value.mid() : 0.0);
+        op_.push_back(nd.op);
+        a_.push_back(nd.op == Op::Var ? nd.var : (nd.a >= 0 ? slot[nd.a] : -1));
+        b_.push_back(nd.b >= 0 ? slot[nd.b] : -1);
+        const_.push_back(nd.op == Op::Const ? nd.value : Interval(0.0));
+        const_mid_.push_back(nd.op == Op::Const ? nd.value.mid() : 0.0);
     }
     // A constant operand that is an exact double turns Add, Sub and Mul into AddC and MulC.
     scalar_.assign(num_nodes(), 0.0);
@@ -56,28 +67,44 @@ Tape::Tape(const Graph& g, const std::vector<Expr>& equations, int num_vars) : n
         a_[i] = keep;
         b_[i] = -1;
     }
-    std::vector<char> in_cone(num_nodes());
-    for (const Expr& e : equations) {
-        roots_.push_back(slot[e.id()]);
-        std::fill(in_cone.begin(), in_cone.end(), 0);
-        in_cone[roots_.back()] = 1;
-        for (int i = roots_.back(); i >= 0; --i) {  // children have smaller slots
+    for (const Expr& e : equations) roots_.push_back(slot[e.id()]);
+    for (const int id : jac_ids) jac_roots_.push_back(id >= 0 ? slot[id] : -1);
+
+    // Cones: the nodes a set of roots needs, ascending (children have smaller slots).
+    std::vector<char> in_cone(num_nodes(), 0);
+    auto close_cone = [&](std::vector<int>& out) {
+        for (int i = num_nodes() - 1; i >= 0; --i) {
             if (!in_cone[i] || op_[i] == Op::Var || op_[i] == Op::Const) continue;
             in_cone[a_[i]] = 1;
             if (b_[i] >= 0) in_cone[b_[i]] = 1;
         }
-        cone_begin_.push_back(static_cast<int>(cone_.size()));
         for (int i = 0; i < num_nodes(); ++i)
-            if (in_cone[i]) cone_.push_back(i);
+            if (in_cone[i]) out.push_back(i);
+    };
+    for (int e = 0; e < m; ++e) {
+        std::fill(in_cone.begin(), in_cone.end(), 0);
+        in_cone[roots_[e]] = 1;
+        cone_begin_.push_back(static_cast<int>(cone_.size()));
+        close_cone(cone_);
     }
     cone_begin_.push_back(static_cast<int>(cone_.size()));
-    std::vector<char> in_union(num_nodes(), 0);
+    // Prefix unions over the equations [0, rows): of their cones (eval), and of their cones and
+    // their derivatives' cones (jacobian). Marks accumulate over rows.
     union_begin_.push_back(0);
-    for (int e = 0; e < num_equations(); ++e) {
-        for (int k = cone_begin_[e]; k < cone_begin_[e + 1]; ++k) in_union[cone_[k]] = 1;
-        for (int i = 0; i < num_nodes(); ++i)
-            if (in_union[i]) union_.push_back(i);
+    std::fill(in_cone.begin(), in_cone.end(), 0);
+    for (int e = 0; e < m; ++e) {
+        in_cone[roots_[e]] = 1;
+        close_cone(union_);
         union_begin_.push_back(static_cast<int>(union_.size()));
+    }
+    jac_union_begin_.push_back(0);
+    std::fill(in_cone.begin(), in_cone.end(), 0);
+    for (int e = 0; e < m; ++e) {
+        in_cone[roots_[e]] = 1;
+        for (int j = 0; j < n; ++j)
+            if (jac_roots_[e * n + j] >= 0) in_cone[jac_roots_[e * n + j]] = 1;
+        close_cone(jac_union_);
+        jac_union_begin_.push_back(static_cast<int>(jac_union_.size()));
     }
 }
 
@@ -256,26 +283,24 @@ void Tape::jacobian(const double* x, double* f, double* J, Workspace& w, int row
     }
 }
 
+// One forward pass over the equations and their derivatives (derivative.hpp). A failed
+// division or root anywhere leaves J unusable, as documented.
 bool Tape::jacobian(const Box& box, Interval* f, Interval* J, Workspace& w, int rows) const {
     const int n = num_vars_, m = rows < 0 ? num_equations() : rows;
-    std::fill(J, J + m * n, Interval(0.0));
     if (m == 0) return true;
-    const bool shared = forward_rows(m, box, w.v.data()) == Forward::Ok;
+    const Interval* v = w.v.data();
+    if (forward(jac_union_.data() + jac_union_begin_[m - 1], jac_union_.data() + jac_union_begin_[m], box,
+                w.v.data()) != Forward::Ok) {
+        std::fill(f, f + m, Interval::entire());
+        return false;
+    }
     bool ok = true;
     for (int e = 0; e < m; ++e) {
-        const int* first = cone_.data() + cone_begin_[e];
-        const int* last = cone_.data() + cone_begin_[e + 1];
-        if (!shared && forward(e, box, w.v.data()) != Forward::Ok) {
-            f[e] = Interval::entire();
-            ok = false;
-            continue;
-        }
-        f[e] = w.v[roots_[e]];
-        reverse(op_, a_, b_, scalar_, first, last, w.v.data(), w.adj.data());
-        for (const int* p = first; p != last; ++p) {
-            if (op_[*p] != Op::Var) continue;
-            J[e * n + a_[*p]] = w.adj[*p];
-            ok = ok && bounded(w.adj[*p]);
+        f[e] = v[roots_[e]];
+        for (int j = 0; j < n; ++j) {
+            const int r = jac_roots_[e * n + j];
+            J[e * n + j] = r >= 0 ? v[r] : Interval(0.0);
+            ok = ok && bounded(J[e * n + j]);
         }
     }
     return ok;

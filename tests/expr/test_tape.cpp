@@ -37,7 +37,9 @@ TEST_CASE("the tape keeps only needed nodes and lists each equation's variables"
     Tape t(g, {x * y - 1.0, sqr(x) + sqr(y) - 4.0}, 3);
     CHECK(t.num_equations() == 2);
     CHECK(t.variables_of(0) == std::vector<int>{0, 1});
-    CHECK(t.num_nodes() == 10);  // x, y, 1, 4, xy, xy-1, x², y², x²+y², x²+y²-4
+    // x, y, 1, 4, xy, xy-1, x², y², x²+y², x²+y²-4, and for the Jacobian 2, 2x, 2y (the
+    // derivatives of xy - 1 are y and x, already there; sqr(z) * 7 has no place at all).
+    CHECK(t.num_nodes() == 13);
 }
 
 TEST_CASE("Jacobians match finite differences at random points", "[expr]") {

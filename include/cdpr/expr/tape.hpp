@@ -4,8 +4,8 @@
 // the nodes it depends on (its cone). Every evaluation is a loop over those arrays with a switch
 // on the opcode: no allocation (scratch space lives in a Workspace the caller owns) and no
 // virtual call. One tape gives point and interval evaluation, HC4-revise (forward-backward
-// projection of one equation onto a box), and the Jacobian by reverse-mode differentiation at a
-// point and over a box.
+// projection of one equation onto a box), and the Jacobian: by reverse-mode differentiation at a
+// point, and over a box from symbolic derivatives that live on the tape too.
 #include <cstdint>
 #include <vector>
 
@@ -73,6 +73,11 @@ private:
     // Union of the cones of equations [0, m): union_[union_begin_[m - 1] .. union_begin_[m]), in order.
     std::vector<int> union_begin_;
     std::vector<int> union_;
+    // d f_e / d x_j at jac_roots_[e * num_vars + j] (-1: identically 0), and the prefix unions of
+    // the cones of the equations and their derivatives, as above.
+    std::vector<int> jac_roots_;
+    std::vector<int> jac_union_begin_;
+    std::vector<int> jac_union_;
 };
 
 }  // namespace cdpr::expr
