@@ -3,6 +3,7 @@
 #include <boost/mpi/packed_oarchive.hpp>
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <map>
 #include <memory>
 
@@ -68,21 +69,27 @@ ParallelResult run_master(const mpi::communicator& comm, const std::vector<const
         return s;
     };
 
-    // Split until every worker can be fed (with the Search the workers run).
+    // Split until every worker can be fed (with the Search the workers run): breadth first, one
+    // bisection of the oldest box at a time, so the list grows by up to one box per bisection. (A
+    // depth-first split holds about one box per level of the tree and, with many workers, may
+    // never get there: the master then searched the whole tree alone.) A tree too thin to feed
+    // every worker within the cap is left to the short-job rule below.
     std::vector<std::unique_ptr<solve::Search>> searches(n);
     const std::size_t wanted = static_cast<std::size_t>(workers) * master.boxes_per_worker;
-    while (!list.empty() && list.size() < wanted && !interrupted()) {
-        const Item item = list.back();
-        list.pop_back();
+    std::deque<Item> queue(list.rbegin(), list.rend());  // front = oldest
+    for (std::size_t budget = 16 * wanted; !queue.empty() && queue.size() < wanted && budget > 0 && !interrupted(); --budget) {
+        const Item item = queue.front();
+        queue.pop_front();
         std::unique_ptr<solve::Search>& search = searches[item.instance];
         if (!search) search = std::make_unique<solve::Search>(*systems[item.instance], options);
-        solve::SearchResult r = search->run(item.box, wanted);
+        solve::SearchResult r = search->run(item.box, 1);
         me.boxes += r.stats.boxes;
         boxes_done += r.stats.boxes;
         stats[item.instance] += r.stats;
         found[item.instance].add(r.solutions);
-        for (const auto& b : r.residual) list.push_back({item.instance, b});
+        for (const auto& b : r.residual) queue.push_back({item.instance, b});
     }
+    list.assign(queue.rbegin(), queue.rend());
 
     std::vector<int> in_flight(comm.size(), 0);
     int total_in_flight = 0;

@@ -3,7 +3,8 @@
 section, and its numbers add up: 3 ranks (0 master, 1 and 2 workers), the workers' boxes sum to
 stats.boxes minus the master's boxes, the workers' jobs sum to the master's, every job was
 answered by one message, both workers had work, and the times are sane. With --trace, trace.csv
-has one row per job whose boxes, workers and times agree with the summary.
+has one row per job whose boxes, workers and times agree with the summary. An initial split for
+many workers (boxes_per_worker 64) stays a split: the master searches under 2 % of the boxes.
 
 Usage: e2e_mpi_summary.py CDPR_DGP MPIRUN_CDPR CONFIG.yaml
 """
@@ -90,6 +91,24 @@ def main():
         bad = [t for t in trace if not (0 <= float(t["sent_s"]) <= float(t["received_s"]) <= s["time"]["solve_s"] + 1e-3
                                         and int(t["bisections"]) <= int(t["budget"]) and int(t["result_bytes"]) > 0)]
         check(not bad, f"trace.csv rows with impossible times or sizes: {bad[:2]}")
+    # The master's initial split must not turn into a search of the whole tree (it did when it
+    # split depth first and the list never reached workers x boxes_per_worker).
+    with tempfile.TemporaryDirectory(prefix="cdpr-e2e-mpi-split-") as tmp:
+        with open(config, encoding="utf-8") as f:
+            text = f.read()
+        wide = os.path.join(tmp, "wide.yaml")
+        with open(wide, "w", encoding="utf-8") as f:
+            f.write(text + "\nparallel:\n  boxes_per_worker: 64\n")
+        r = run_group([launcher, "-np", str(K), "solve", wide, "--out", os.path.join(tmp, "out"), "--quiet"], 300,
+                      env=launcher_env(binary))
+        if r.timed_out or r.returncode != 0:
+            failures.append(f"boxes_per_worker 64: exit status {r.returncode}; {r.stderr.strip()!r}")
+        else:
+            with open(os.path.join(tmp, "out", "summary.json"), encoding="utf-8") as f:
+                w = json.load(f)
+            share = w["parallel"]["ranks"][0]["boxes"] / w["stats"]["boxes"]
+            print(f"boxes_per_worker 64: the master searched {share:.2%} of the boxes")
+            check(share < 0.02, f"boxes_per_worker 64: the master searched {share:.1%} of the boxes itself")
     finish(failures)
 
 
