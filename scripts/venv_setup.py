@@ -1,0 +1,55 @@
+"""The Python environment of the scripts in this folder (plot_poses, sweep, plot).
+
+ensure(prog, modules, argv) returns when every module of `modules` can be imported. Otherwise it
+creates a virtual environment (.venv/ at the repository root, or $CDPR_VENV) with python3 -m venv,
+installs scripts/requirements.txt into it with pip (once: a marker file remembers which
+requirements were installed, so a changed requirements.txt is installed again), and runs the
+calling script again with the venv's Python and the same arguments. When that cannot be done it
+prints the reason and exits with EXIT_NO_ENVIRONMENT (3).
+"""
+import importlib.util
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+REQUIREMENTS = os.path.join(HERE, "requirements.txt")
+EXIT_NO_ENVIRONMENT = 3
+
+
+def _fail(prog, message):
+    print(f"{prog}: error: {message}", file=sys.stderr)
+    sys.exit(EXIT_NO_ENVIRONMENT)
+
+
+def ensure(prog, modules, argv):
+    if all(importlib.util.find_spec(m) is not None for m in modules):
+        return
+    venv = os.path.abspath(os.environ.get("CDPR_VENV", os.path.join(ROOT, ".venv")))
+    python = os.path.join(venv, "bin", "python")
+    if os.path.abspath(sys.prefix) == venv:
+        _fail(prog, f"{', '.join(modules)} missing from {venv} although it was set up; remove that folder and retry")
+    with open(REQUIREMENTS, encoding="utf-8") as f:
+        wanted = f.read()
+    marker = os.path.join(venv, ".cdpr-requirements")
+    installed = None
+    if os.path.exists(marker):
+        with open(marker, encoding="utf-8") as f:
+            installed = f.read()
+    if installed != wanted or not os.path.exists(python):
+        print(f"{prog}: setting up {venv} (python3 -m venv, pip install -r {REQUIREMENTS})", file=sys.stderr)
+        steps = [] if os.path.exists(python) else [[sys.executable, "-m", "venv", venv]]
+        steps.append([python, "-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-r", REQUIREMENTS])
+        for step in steps:
+            try:
+                r = subprocess.run(step, capture_output=True, text=True, timeout=900)
+            except (OSError, subprocess.TimeoutExpired) as e:
+                _fail(prog, f"{' '.join(step)}: {e}")
+            if r.returncode != 0:
+                tail = (r.stderr or r.stdout).strip().splitlines()[-3:]
+                _fail(prog, f"{' '.join(step)} failed (exit {r.returncode}): " + " | ".join(tail))
+        with open(marker, "w", encoding="utf-8") as f:
+            f.write(wanted)
+    script = os.path.abspath(sys.argv[0])
+    os.execv(python, [python, script] + list(argv))
