@@ -54,6 +54,12 @@ else()
   add_test(NAME "e2e mpi: two hosts over TCP (network namespaces)"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_netns.py $<TARGET_FILE:cdpr-dgp> ${_ex2})
   set_tests_properties("e2e mpi: two hosts over TCP (network namespaces)" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  # scripts/sweep, scripts/plot and scripts/trace-model on a tiny sweep of Example 2 (about 30 s;
+  # skipped, exit 77, when their Python environment cannot be set up; the first set-up may take
+  # minutes).
+  add_test(NAME "e2e mpi: sweep, rerun, plot and trace-model"
+           COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_sweep.py $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
+  set_tests_properties("e2e mpi: sweep, rerun, plot and trace-model" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
 
 # scripts/plot_poses on a solved Example 2 (skipped, exit 77, when its Python environment
