@@ -72,12 +72,13 @@ ParallelResult run_master(const mpi::communicator& comm, const std::vector<const
     // Split until every worker can be fed (with the Search the workers run): breadth first, one
     // bisection of the oldest box at a time, so the list grows by up to one box per bisection. (A
     // depth-first split holds about one box per level of the tree and, with many workers, may
-    // never get there: the master then searched the whole tree alone.) A tree too thin to feed
-    // every worker within the cap is left to the short-job rule below.
+    // never get there: the master then searched the whole tree alone.) At most `wanted`
+    // bisections: a tree too thin to hold that many boxes soon is left to the short-job rule
+    // below rather than searched by the master.
     std::vector<std::unique_ptr<solve::Search>> searches(n);
     const std::size_t wanted = static_cast<std::size_t>(workers) * master.boxes_per_worker;
     std::deque<Item> queue(list.rbegin(), list.rend());  // front = oldest
-    for (std::size_t budget = 16 * wanted; !queue.empty() && queue.size() < wanted && budget > 0 && !interrupted(); --budget) {
+    for (std::size_t budget = wanted; !queue.empty() && queue.size() < wanted && budget > 0 && !interrupted(); --budget) {
         const Item item = queue.front();
         queue.pop_front();
         std::unique_ptr<solve::Search>& search = searches[item.instance];

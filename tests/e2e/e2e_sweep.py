@@ -116,6 +116,8 @@ def main():
             failures.append(f"plot: exit {p.returncode}, stderr {p.stderr!r}")
         else:
             want = ["strong_scaling.png", "formulations.png", "model.png", "report.md"]
+            if weak.get("status") == "ok":  # a binary with cables.batch: the weak-scaling plot too
+                want.insert(0, "weak_scaling.png")
             if sorted(os.listdir(plots)) != sorted(want):
                 failures.append(f"{plots} holds {sorted(os.listdir(plots))}, expected {sorted(want)}")
             for name in want[:-1]:
