@@ -5,11 +5,16 @@ add_library(cdpr_core
   model/canonical_frame.cpp
   model/canonical_robot.cpp
   model/dgp_problem.cpp
+  model/formulation.cpp
   model/formulation_r1.cpp
+  model/formulation_r2.cpp
+  model/formulation_r3.cpp
+  model/lift_to_r1.cpp
   model/platform_pose.cpp
   model/robot.cpp
   model/stability.cpp
   model/tension_filter.cpp
+  model/tension_recovery.cpp
   solve/bisector.cpp
   solve/hc4_contractor.cpp
   solve/krawczyk.cpp

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "cdpr/model/formulation_r1.hpp"
+#include "cdpr/model/lift_to_r1.hpp"
 #include "cdpr/model/platform_pose.hpp"
 #include "cdpr/model/tension_filter.hpp"
 
@@ -30,16 +31,20 @@ std::array<Interval, 3> sphere_box(const Vec3& a, double rho) {
 }
 
 // Equation names to tape indices; the message names the config key, for the line number.
-std::vector<int> equation_indices(const std::vector<std::string>& wanted, bool redundant, const char* key) {
-    const std::vector<std::string> names = r1_equation_names(redundant);
+std::vector<int> equation_indices(const std::vector<std::string>& wanted, Formulation f, bool redundant, const char* key) {
+    const std::vector<std::string> names = equation_names(f, redundant);
     std::vector<int> out;
     for (const std::string& w : wanted) {
         const auto it = std::find(names.begin(), names.end(), w);
         if (it == names.end()) {
-            std::string valid;
+            std::string valid, extra;
             for (const std::string& n : names) valid += (valid.empty() ? "" : " ") + n;
-            throw std::invalid_argument(std::string(key) + ": unknown equation '" + w + "'; valid: " + valid +
-                                        (redundant ? "" : " (axis23 axis13 axis12 need solver.redundant_equations: true)"));
+            const std::vector<std::string> all = equation_names(f, true);
+            for (auto e = all.begin() + static_cast<long>(equation_names(f, false).size()); e != all.end(); ++e)
+                extra += (extra.empty() ? "" : " ") + *e;
+            throw std::invalid_argument(std::string(key) + ": unknown equation '" + w + "' for formulation " + to_string(f) +
+                                        "; valid: " + valid +
+                                        (redundant ? "" : " (" + extra + " need solver.redundant_equations: true)"));
         }
         out.push_back(static_cast<int>(it - names.begin()));
     }
@@ -76,14 +81,35 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
         if (requested_[i].is_empty() || canonical[i].is_empty())
             throw std::invalid_argument(std::string("search.domain.") + kUnknownNames[i] +
                                         ": the bounds leave nothing to search (lower > upper, or outside the reach of the cable)");
-    system_ = build_r1(robot_, canonical, spec.redundant_equations);
-    system_.hc4_equations = equation_indices(spec.hc4_equations, spec.redundant_equations, "solver.hc4_equations");
+    r1_ = build_r1(robot_, canonical);
+    r1_.box_filter = [robot = robot_](Box& b) { return contract_tensions(robot, b); };
+    const Formulation f = spec.formulation;
+    if (f == Formulation::R1) {
+        system_ = build_r1(robot_, canonical, spec.redundant_equations);
+        system_.box_filter = r1_.box_filter;
+    } else {
+        // The pose unknowns only; the tensions enter through the filter, over the same range as R1's.
+        Box pose(9);
+        for (int i = 0; i < 9; ++i) pose[i] = canonical[i];
+        system_ = build_system(f, robot_, pose, spec.redundant_equations);
+        system_.box_filter = [robot = robot_, range = std::array<Interval, 3>{canonical[9], canonical[10], canonical[11]}](Box& b) {
+            std::array<Interval, 3> tensions = range;
+            return enclose_tensions(robot, b, tensions);
+        };
+    }
+    system_.hc4_equations = equation_indices(spec.hc4_equations, f, spec.redundant_equations, "solver.hc4_equations");
     system_.shaving_equations =
-        equation_indices(spec.shaving_equations, spec.redundant_equations, "solver.shaving_equations");
-    system_.box_filter = [robot = robot_](Box& b) { return contract_tensions(robot, b); };
+        equation_indices(spec.shaving_equations, f, spec.redundant_equations, "solver.shaving_equations");
+}
+
+std::vector<solve::Solution> DgpProblem::lift(const std::vector<solve::Solution>& found,
+                                              const solve::SearchOptions& options) const {
+    if (spec_.formulation == Formulation::R1) return found;
+    return lift_to_r1(found, robot_, r1_, options);
 }
 
 std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) const {
+    if (s.point.size() != kUnknowns) throw std::logic_error("DgpProblem::report needs an R1 solution (see lift)");
     ReportedSolution r;
     r.status = s.status;
     for (int i = 0; i < 3; ++i) {

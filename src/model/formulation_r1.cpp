@@ -1,5 +1,8 @@
 #include "cdpr/model/formulation_r1.hpp"
 
+#include <algorithm>
+
+#include "pose_terms.hpp"
 
 namespace cdpr::model {
 
@@ -8,37 +11,21 @@ using interval::Interval;
 
 namespace {
 
-inline double sqr(double v) { return v * v; }
-
 // Equations of R1 for a numeric type T (expr::Expr or double), so the tape and the double
 // residuals come from one formula.
 template <class T, class Lift>
 std::array<T, 12> r1_equations(const CanonicalRobot& r, const T* y, Lift lift) {
     const T x[3][3] = {{y[0], y[1], y[2]}, {y[3], y[4], y[5]}, {y[6], y[7], y[8]}};
     const T* tau = y + 9;
-    auto dist2 = [&](int i, int j) {
-        return sqr(x[i][0] - x[j][0]) + sqr(x[i][1] - x[j][1]) + sqr(x[i][2] - x[j][2]);
-    };
     std::array<T, 12> f;
-    // (5): rigid platform, |b_i - b_j|^2 = |b_i' - b_j'|^2.
-    f[0] = dist2(1, 0) - lift(r.d2.squaredNorm());
-    f[1] = dist2(2, 0) - lift(r.d3.squaredNorm());
-    f[2] = dist2(2, 1) - lift((r.d3 - r.d2).squaredNorm());
-    // (6): cable lengths, |b_i - a_i|^2 = rho_i^2.
-    for (int i = 0; i < 3; ++i)
-        f[3 + i] = sqr(x[i][0] - lift(r.a[i](0))) + sqr(x[i][1] - lift(r.a[i](1))) +
-                   sqr(x[i][2] - lift(r.a[i](2))) - lift(r.rho[i] * r.rho[i]);
+    const auto geometric = detail::geometric_equations<T>(r, y, lift);  // (5), (6)
+    std::copy(geometric.begin(), geometric.end(), f.begin());
     // (10): sum_i (tau_i / rho_i) [b_i - a_i; a_i x b_i] = Q [e_z; g x e_z], g x e_z = (g_y, -g_x, 0).
     T t[3];
     for (int i = 0; i < 3; ++i) t[i] = tau[i] * lift(1.0 / r.rho[i]);
-    // g = b1 + alpha u + beta v + gamma (u x v), u = b2 - b1, v = b3 - b1 (Eq. 7); only g_x, g_y enter.
-    T u[3], v[3];
-    for (int k = 0; k < 3; ++k) {
-        u[k] = x[1][k] - x[0][k];
-        v[k] = x[2][k] - x[0][k];
-    }
-    const T gx = x[0][0] + lift(r.alpha) * u[0] + lift(r.beta) * v[0] + lift(r.gamma) * (u[1] * v[2] - u[2] * v[1]);
-    const T gy = x[0][1] + lift(r.alpha) * u[1] + lift(r.beta) * v[1] + lift(r.gamma) * (u[2] * v[0] - u[0] * v[2]);
+    const auto gb1 = detail::center_of_mass_xy_from_b1<T>(r, y, lift);
+    const T gx = x[0][0] + gb1[0];
+    const T gy = x[0][1] + gb1[1];
     const double Q = r.load;
     for (int k = 0; k < 3; ++k) {
         T s = (x[0][k] - lift(r.a[0](k))) * t[0];
@@ -68,14 +55,7 @@ std::array<T, 12> r1_equations(const CanonicalRobot& r, const T* y, Lift lift) {
 template <class T, class Lift>
 std::array<T, 3> screw_equations(const CanonicalRobot& r, const T* y, Lift lift) {
     auto p = [&](int i, int k) { return y[3 * i + k]; };
-    T u[3], v[3];
-    for (int k = 0; k < 3; ++k) {
-        u[k] = p(1, k) - p(0, k);
-        v[k] = p(2, k) - p(0, k);
-    }
-    T gb1[2];  // (g - b1)_x, (g - b1)_y
-    gb1[0] = lift(r.alpha) * u[0] + lift(r.beta) * v[0] + lift(r.gamma) * (u[1] * v[2] - u[2] * v[1]);
-    gb1[1] = lift(r.alpha) * u[1] + lift(r.beta) * v[1] + lift(r.gamma) * (u[2] * v[0] - u[0] * v[2]);
+    const auto gb1 = detail::center_of_mass_xy_from_b1<T>(r, y, lift);  // (g - b1)_x, (g - b1)_y
     const double Q = r.load;
     // i: the cable whose tension the equation isolates; axis from point j to point k.
     auto equation = [&](int i, int j, int k) {

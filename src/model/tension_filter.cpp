@@ -48,4 +48,13 @@ bool contract_tensions(const CanonicalRobot& r, interval::Box& box) {
     return true;
 }
 
+bool enclose_tensions(const CanonicalRobot& r, const interval::Box& pose, std::array<Interval, 3>& tensions) {
+    interval::Box box(12);
+    for (int i = 0; i < 9; ++i) box[i] = pose[i];
+    for (int i = 0; i < 3; ++i) box[9 + i] = tensions[i];
+    if (!contract_tensions(r, box)) return false;
+    for (int i = 0; i < 3; ++i) tensions[i] = box[9 + i];
+    return true;
+}
+
 }  // namespace cdpr::model

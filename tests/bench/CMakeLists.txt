@@ -8,3 +8,7 @@ target_compile_definitions(bench_solve PRIVATE CDPR_SOURCE_DIR="${PROJECT_SOURCE
 
 add_executable(bench_wait_latency bench_wait_latency.cpp)
 target_link_libraries(bench_wait_latency PRIVATE cdpr_parallel)
+
+add_executable(bench_formulations bench_formulations.cpp)
+target_link_libraries(bench_formulations PRIVATE cdpr_core)
+target_compile_definitions(bench_formulations PRIVATE CDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

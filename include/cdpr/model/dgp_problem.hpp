@@ -1,14 +1,17 @@
 #pragma once
 // One DGP instance ready to solve: the input moved into the canonical frame, the search domain
 // (Sec. 4.2, with the user's overrides), the System of the chosen formulation, and the way back:
-// solutions are mapped to the input frame and those outside the requested domain dropped.
+// R2 and R3 solutions are lifted to R1 solutions (lift()), then mapped to the input frame and
+// those outside the requested domain dropped (report()).
 #include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "cdpr/model/canonical_robot.hpp"
+#include "cdpr/model/formulation.hpp"
 #include "cdpr/model/stability.hpp"
+#include "cdpr/solve/search_options.hpp"
 #include "cdpr/solve/solution.hpp"
 #include "cdpr/solve/system.hpp"
 
@@ -19,12 +22,14 @@ extern const std::array<const char*, kUnknowns> kUnknownNames;  // x1 .. z3, tau
 
 struct ProblemSpec {
     Instance instance;
+    Formulation formulation = Formulation::R1;
     std::optional<double> tension_max;  // default 2 |load|
     // Bounds of any unknown in the input frame (pose) or in N (tensions), by index in kUnknownNames.
     std::array<std::optional<interval::Interval>, kUnknowns> domain;
-    // Which equations HC4 (2B) and 3B shaving use, by name (r1_equation_names); empty: all.
+    // Which equations HC4 (2B) and 3B shaving use, by name (equation_names of the formulation);
+    // empty: the formulation's default (default_equations).
     std::vector<std::string> hc4_equations, shaving_equations;
-    bool redundant_equations = false;  // add the three moment-axis equations (HC4 only)
+    bool redundant_equations = false;  // add the formulation's redundant equations (HC4 only)
 };
 
 // A solution in the input frame.
@@ -50,7 +55,9 @@ public:
     // Throws std::invalid_argument on degenerate input or an empty domain.
     explicit DgpProblem(const ProblemSpec& spec);
 
+    // The system searched: R1's 12 unknowns, or R2's or R3's 9 pose unknowns.
     const solve::System& system() const { return system_; }
+    Formulation formulation() const { return spec_.formulation; }
     const CanonicalRobot& canonical() const { return robot_; }
     const CanonicalFrame& frame() const { return frame_; }
     double tension_max() const { return tension_max_; }
@@ -58,8 +65,12 @@ public:
     const interval::Box& canonical_domain() const { return system_.domain; }
     const interval::Box& requested_domain() const { return requested_; }
 
-    // Maps a solution of the canonical system to the input frame; nullopt when it lies outside
-    // the requested domain.
+    // The solutions of system() as R1 solutions (12 unknowns, R1's certificate), de-duplicated
+    // and sorted: R1's unchanged, R2's and R3's lifted (lift_to_r1.hpp). `options`: the search's.
+    std::vector<solve::Solution> lift(const std::vector<solve::Solution>& found, const solve::SearchOptions& options) const;
+
+    // Maps an R1 solution (canonical frame, from lift) to the input frame; nullopt when it lies
+    // outside the requested domain.
     std::optional<ReportedSolution> report(const solve::Solution& s) const;
 
 private:
@@ -69,6 +80,7 @@ private:
     double tension_max_;
     interval::Box requested_;
     solve::System system_;
+    solve::System r1_;  // R2, R3: the R1 system the solutions are lifted to
 };
 
 }  // namespace cdpr::model

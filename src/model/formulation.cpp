@@ -1,0 +1,47 @@
+#include "cdpr/model/formulation.hpp"
+
+#include "cdpr/model/formulation_r1.hpp"
+#include "cdpr/model/formulation_r2.hpp"
+#include "cdpr/model/formulation_r3.hpp"
+
+namespace cdpr::model {
+
+const char* to_string(Formulation f) {
+    switch (f) {
+        case Formulation::R1: return "R1";
+        case Formulation::R2: return "R2";
+        case Formulation::R3: return "R3";
+    }
+    return "?";
+}
+
+bool parse_formulation(const std::string& s, Formulation& out) {
+    for (Formulation f : {Formulation::R1, Formulation::R2, Formulation::R3})
+        if (s == to_string(f)) {
+            out = f;
+            return true;
+        }
+    return false;
+}
+
+int num_unknowns(Formulation f) { return f == Formulation::R1 ? 12 : 9; }
+
+solve::System build_system(Formulation f, const CanonicalRobot& robot, const interval::Box& domain, bool redundant) {
+    switch (f) {
+        case Formulation::R1: return build_r1(robot, domain, redundant);
+        case Formulation::R2: return build_r2(robot, domain, redundant);
+        case Formulation::R3: return build_r3(robot, domain, redundant);
+    }
+    return {};
+}
+
+std::vector<std::string> equation_names(Formulation f, bool redundant) {
+    switch (f) {
+        case Formulation::R1: return r1_equation_names(redundant);
+        case Formulation::R2: return r2_equation_names(redundant);
+        case Formulation::R3: return r3_equation_names(redundant);
+    }
+    return {};
+}
+
+}  // namespace cdpr::model

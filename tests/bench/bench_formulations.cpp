@@ -1,0 +1,105 @@
+// The paper's Tables 3-4 next to ours: for Example 1 and 2 and each of R1, R2, R3, the median
+// wall time of serial solves (one core; the search plus, for R2 and R3, the lift to R1),
+// boxes processed, the pose solutions found before the lift (R2, R3), the solutions reported
+// and how many are certified, and the paper's time (ALIAS, 2-core 2010 laptop, serial column).
+// Not a test: run it on a quiet machine.
+//   build/tests/bench/bench_formulations [--repeat N] [--max-time S] [--formulations R1,R3]
+//        [--redundant] [--shaving] [--hc4 5a,5b,...] [--shaving-equations 5a,...] [CONFIG.yaml ...]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cdpr/io/config.hpp"
+#include "cdpr/solve/serial_driver.hpp"
+
+using namespace cdpr;
+
+namespace {
+
+std::vector<std::string> split(const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream in(s);
+    for (std::string item; std::getline(in, item, ',');)
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+// Tables 3 and 4 of the paper (serial routines); "-": did not finish.
+const char* paper_time(const std::string& config, model::Formulation f) {
+    const bool ex1 = config == "example1", ex2 = config == "example2";
+    switch (f) {
+        case model::Formulation::R1: return ex1 ? "202" : ex2 ? "21" : "";
+        case model::Formulation::R2: return ex1 ? "97" : ex2 ? "-" : "";
+        case model::Formulation::R3: return ex1 ? "101" : ex2 ? "63" : "";
+    }
+    return "";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    int repeat = 5;
+    double max_time = 120.0;
+    bool redundant = false, shaving = false;
+    std::vector<std::string> configs, hc4, shaving_equations, formulations = {"R1", "R2", "R3"};
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        const bool has_value = i + 1 < argc;
+        if (a == "--repeat" && has_value) repeat = std::max(1, std::atoi(argv[++i]));
+        else if (a == "--max-time" && has_value) max_time = std::atof(argv[++i]);
+        else if (a == "--formulations" && has_value) formulations = split(argv[++i]);
+        else if (a == "--hc4" && has_value) hc4 = split(argv[++i]);
+        else if (a == "--shaving-equations" && has_value) shaving_equations = split(argv[++i]);
+        else if (a == "--redundant") redundant = true;
+        else if (a == "--shaving") shaving = true;
+        else configs.push_back(a);
+    }
+    if (configs.empty()) configs = {CDPR_SOURCE_DIR "/configs/example1.yaml", CDPR_SOURCE_DIR "/configs/example2.yaml"};
+    std::printf("%-10s %-4s %5s %10s %10s %10s %6s %9s %9s %9s\n", "config", "form", "runs", "median_s", "min_s", "boxes",
+                "pose", "solutions", "certified", "paper_s");
+    for (const std::string& path : configs) {
+        io::Config cfg = io::load_config(path);
+        cfg.spec.redundant_equations = redundant;
+        cfg.spec.hc4_equations = hc4;
+        cfg.spec.shaving_equations = shaving_equations;
+        cfg.options.shaving = shaving || cfg.options.shaving;
+        solve::Limits limits;
+        limits.max_time_s = max_time;
+        for (const std::string& name : formulations) {
+            if (!model::parse_formulation(name, cfg.spec.formulation)) {
+                std::fprintf(stderr, "unknown formulation %s\n", name.c_str());
+                return 2;
+            }
+            const model::DgpProblem problem(cfg.spec);
+            std::vector<double> times;
+            solve::DriveResult last;
+            std::vector<solve::Solution> lifted;
+            for (int r = 0; r < repeat; ++r) {
+                solve::SerialDriver driver(problem.system(), cfg.options);
+                const auto t0 = std::chrono::steady_clock::now();
+                last = driver.run({problem.canonical_domain()}, limits);
+                lifted = problem.lift(last.solutions, cfg.options);
+                times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+                if (!last.complete) break;  // one capped run says enough
+            }
+            std::sort(times.begin(), times.end());
+            std::size_t reported = 0, certified = 0;
+            for (const auto& s : lifted)
+                if (problem.report(s)) {
+                    ++reported;
+                    certified += s.status == solve::SolutionStatus::Certified;
+                }
+            char pose[16] = "-";
+            if (cfg.spec.formulation != model::Formulation::R1) std::snprintf(pose, sizeof pose, "%zu", last.solutions.size());
+            std::printf("%-10s %-4s %5zu %10.3f %10.3f %10llu %6s %9zu %9zu %9s%s\n", cfg.name.c_str(), name.c_str(),
+                        times.size(), times[times.size() / 2], times.front(),
+                        static_cast<unsigned long long>(last.stats.boxes), pose, reported, certified,
+                        paper_time(cfg.name, cfg.spec.formulation), last.complete ? "" : "  (stopped by --max-time)");
+            std::fflush(stdout);
+        }
+    }
+}
