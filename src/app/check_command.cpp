@@ -29,13 +29,14 @@ std::string describe(const io::Config& c, const model::DgpProblem& problem) {
                   "3 cables of lengths %g, %g, %g m, load %g N, tensions up to %g N; %s, epsilon %g, "
                   "bisector %s, shaving %s; limits: %s",
                   in.lengths[0], in.lengths[1], in.lengths[2], in.robot.load.norm(), problem.tension_max(),
-                  c.formulation.c_str(), c.options.epsilon, solve::to_string(c.options.bisector),
+                  model::to_string(c.spec.formulation), c.options.epsilon, solve::to_string(c.options.bisector),
                   c.options.shaving ? "on" : "off", limits.empty() ? "none" : limits.c_str());
     return buf;
 }
 
 int run_check(const CliArgs& args) {
-    const io::Config config = io::load_config(args.config);
+    io::Config config = io::load_config(args.config);
+    if (args.formulation) config.spec.formulation = *args.formulation;
     const model::DgpProblem problem = make_problem(config);
     std::cout << args.config.string() << ": ok\n" << describe(config, problem) << '\n';
     return kComplete;

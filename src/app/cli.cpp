@@ -9,9 +9,9 @@ const char* help_text() {
 found by interval branch-and-contract, each enclosed in a small box and certified where possible.
 
 Usage:
-  cdpr-dgp solve CONFIG.yaml [--out DIR] [--quiet] [--bisections-per-job N]
+  cdpr-dgp solve CONFIG.yaml [--out DIR] [--quiet] [--formulation F] [--bisections-per-job N]
   mpirun -np K cdpr-dgp solve CONFIG.yaml ...   (rank 0: master, ranks 1..K-1: workers)
-  cdpr-dgp check CONFIG.yaml
+  cdpr-dgp check CONFIG.yaml [--formulation F]
   cdpr-dgp --help | --version
 
 Commands:
@@ -26,6 +26,10 @@ Options:
                       An existing DIR is replaced only if it holds an earlier run's summary.json
                       or is empty.
   -q, --quiet         solve: print nothing but errors (no table, no progress line).
+  --formulation F     The equation set to solve (overrides solver.formulation): R1 (pose and
+                      tensions, 12 unknowns), R2 (tensions eliminated by Cramer's rule) or R3
+                      (minors of the equilibrium matrix), both 9 pose unknowns. All three give
+                      the same solutions, certified on R1; the solving time differs.
   --bisections-per-job N
                       solve under mpirun: each job a worker runs is N bisections of one box
                       (overrides parallel.bisections_per_job; default 10000).
@@ -68,6 +72,14 @@ CliArgs parse_args(const std::vector<std::string>& args) {
             a.out = args[++i];
         } else if (s.rfind("--out=", 0) == 0) {
             a.out = s.substr(6);
+        } else if (s == "--formulation" || s.rfind("--formulation=", 0) == 0) {
+            std::string v;
+            if (s.size() > 14 && s[13] == '=') v = s.substr(14);
+            else if (i + 1 < args.size()) v = args[++i];
+            model::Formulation f;
+            if (!model::parse_formulation(v, f))
+                throw UsageError("--formulation needs R1, R2 or R3, got '" + v + "'");
+            a.formulation = f;
         } else if (s == "--bisections-per-job" || s.rfind("--bisections-per-job=", 0) == 0) {
             std::string v;
             if (s.size() > 20 && s[20] == '=') v = s.substr(21);

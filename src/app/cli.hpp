@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "cdpr/model/formulation.hpp"
+
 namespace cdpr::app {
 
 class UsageError : public std::runtime_error {
@@ -22,6 +24,7 @@ struct CliArgs {
     std::optional<std::filesystem::path> out;  // solve: default results/<config name>/
     bool quiet = false;
     std::optional<std::uint64_t> bisections_per_job;  // overrides parallel.bisections_per_job
+    std::optional<model::Formulation> formulation;    // overrides solver.formulation
 };
 
 // Throws UsageError on a bad command line.

@@ -37,6 +37,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     std::string error;
     try {
         loaded.emplace(io::load_config(args.config));
+        if (args.formulation) loaded->spec.formulation = *args.formulation;
         built.emplace(make_problem(*loaded));
         shown_dir = args.out ? *args.out : fs::path("results") / (loaded->name.empty() ? "run" : loaded->name);
         if (master) out.emplace(shown_dir);  // a bad --out fails now, not after the search
@@ -90,7 +91,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     progress.finish();
 
     std::vector<model::ReportedSolution> solutions;
-    for (const solve::Solution& s : result.solutions)
+    for (const solve::Solution& s : problem.lift(result.solutions, config.options))  // R2, R3: to R1 solutions
         if (std::optional<model::ReportedSolution> r = problem.report(s)) solutions.push_back(*r);
     io::sort_by_point(solutions);
 
@@ -100,8 +101,8 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
         (s.status == solve::SolutionStatus::Certified ? summary.certified : summary.uncertain)++;
     summary.stats = result.stats;
     summary.solve_s = result.solve_s;
-    summary.names = problem.system().names;
-    summary.searched_canonical = problem.canonical_domain();
+    summary.names.assign(model::kUnknownNames.begin(), model::kUnknownNames.end());
+    summary.searched_canonical = problem.searched_domain();
     summary.requested = problem.requested_domain();
     summary.config = config.as_read;
     summary.pending_boxes = result.pending.size();

@@ -113,14 +113,11 @@ void read_solver(const YamlField& solver, Config& c) {
     solver.expect_map(kSolverKeys);
     if (auto f = solver.optional("formulation")) {
         const std::string s = f->string();
-        if (s == "R2" || s == "R3")
-            f->fail("formulation " + s + " is not implemented yet; only R1 is available for now");
-        if (s != "R1") {
+        if (!model::parse_formulation(s, c.spec.formulation)) {
             const std::string near = detail::nearest(s, kFormulations);
             f->fail("unknown formulation '" + s + "'" + (near.empty() ? "" : " (did you mean " + near + "?)") +
                     "; valid: " + detail::join(kFormulations));
         }
-        c.formulation = s;
     }
     if (auto f = solver.optional("epsilon")) c.options.epsilon = f->positive_number();
     if (auto f = solver.optional("shaving_delta")) c.options.shaving_delta = f->positive_number();

@@ -6,6 +6,7 @@
 #include "cdpr/model/formulation_r1.hpp"
 #include "cdpr/model/lift_to_r1.hpp"
 #include "cdpr/model/platform_pose.hpp"
+#include "cdpr/model/pose_filter.hpp"
 #include "cdpr/model/tension_filter.hpp"
 
 namespace cdpr::model {
@@ -92,12 +93,10 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
         Box pose(9);
         for (int i = 0; i < 9; ++i) pose[i] = canonical[i];
         system_ = build_system(f, robot_, pose, spec.redundant_equations);
-        system_.box_filter = [robot = robot_, range = std::array<Interval, 3>{canonical[9], canonical[10], canonical[11]}](Box& b) {
-            std::array<Interval, 3> tensions = range;
-            return enclose_tensions(robot, b, tensions);
-        };
+        system_.box_filter = PoseBoxFilter(robot_, {canonical[9], canonical[10], canonical[11]}, spec.pose_filter);
     }
-    system_.hc4_equations = equation_indices(spec.hc4_equations, f, spec.redundant_equations, "solver.hc4_equations");
+    const std::vector<std::string>& hc4 = spec.hc4_equations.empty() ? default_hc4_equations(f, spec.redundant_equations) : spec.hc4_equations;
+    system_.hc4_equations = equation_indices(hc4, f, spec.redundant_equations, "solver.hc4_equations");
     system_.shaving_equations =
         equation_indices(spec.shaving_equations, f, spec.redundant_equations, "solver.shaving_equations");
 }

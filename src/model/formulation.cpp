@@ -44,4 +44,10 @@ std::vector<std::string> equation_names(Formulation f, bool redundant) {
     return {};
 }
 
+std::vector<std::string> default_hc4_equations(Formulation f, bool redundant) {
+    std::vector<std::string> names = equation_names(f, redundant);
+    if (f != Formulation::R1) names.erase(names.begin() + 6, names.begin() + 9);  // the three minors
+    return names;
+}
+
 }  // namespace cdpr::model

@@ -1,13 +1,17 @@
 // The paper's Tables 3-4 next to ours: for Example 1 and 2 and each of R1, R2, R3, the median
-// wall time of serial solves (one core; the search plus, for R2 and R3, the lift to R1),
+// wall time of serial solves (one core; the search plus, for R2 and R3, the lift to R1), the
+// fastest, the median process CPU time (steadier than wall time on a shared machine),
 // boxes processed, the pose solutions found before the lift (R2, R3), the solutions reported
 // and how many are certified, and the paper's time (ALIAS, 2-core 2010 laptop, serial column).
 // Not a test: run it on a quiet machine.
 //   build/tests/bench/bench_formulations [--repeat N] [--max-time S] [--formulations R1,R3]
-//        [--redundant] [--shaving] [--hc4 5a,5b,...] [--shaving-equations 5a,...] [CONFIG.yaml ...]
+//        [--redundant] [--shaving] [--hc4 5a,5b,...] [--shaving-equations 5a,...]
+//        [--tension-filter-only] [CONFIG.yaml ...]
+// --tension-filter-only: R2 and R3 filter with the tension test alone (pose_filter.hpp, step 1).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <cstring>
 #include <sstream>
 #include <string>
@@ -45,6 +49,7 @@ int main(int argc, char** argv) {
     int repeat = 5;
     double max_time = 120.0;
     bool redundant = false, shaving = false;
+    model::PoseFilter pose_filter = model::PoseFilter::Equilibrium;
     std::vector<std::string> configs, hc4, shaving_equations, formulations = {"R1", "R2", "R3"};
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -55,15 +60,17 @@ int main(int argc, char** argv) {
         else if (a == "--hc4" && has_value) hc4 = split(argv[++i]);
         else if (a == "--shaving-equations" && has_value) shaving_equations = split(argv[++i]);
         else if (a == "--redundant") redundant = true;
+        else if (a == "--tension-filter-only") pose_filter = model::PoseFilter::Tensions;
         else if (a == "--shaving") shaving = true;
         else configs.push_back(a);
     }
     if (configs.empty()) configs = {CDPR_SOURCE_DIR "/configs/example1.yaml", CDPR_SOURCE_DIR "/configs/example2.yaml"};
-    std::printf("%-10s %-4s %5s %10s %10s %10s %6s %9s %9s %9s\n", "config", "form", "runs", "median_s", "min_s", "boxes",
-                "pose", "solutions", "certified", "paper_s");
+    std::printf("%-10s %-4s %5s %9s %9s %9s %10s %6s %9s %9s %8s\n", "config", "form", "runs", "median_s", "min_s",
+                "cpu_s", "boxes", "pose", "solutions", "certified", "paper_s");
     for (const std::string& path : configs) {
         io::Config cfg = io::load_config(path);
         cfg.spec.redundant_equations = redundant;
+        cfg.spec.pose_filter = pose_filter;
         cfg.spec.hc4_equations = hc4;
         cfg.spec.shaving_equations = shaving_equations;
         cfg.options.shaving = shaving || cfg.options.shaving;
@@ -75,18 +82,21 @@ int main(int argc, char** argv) {
                 return 2;
             }
             const model::DgpProblem problem(cfg.spec);
-            std::vector<double> times;
+            std::vector<double> times, cpu;
             solve::DriveResult last;
             std::vector<solve::Solution> lifted;
             for (int r = 0; r < repeat; ++r) {
                 solve::SerialDriver driver(problem.system(), cfg.options);
                 const auto t0 = std::chrono::steady_clock::now();
+                const std::clock_t c0 = std::clock();
                 last = driver.run({problem.canonical_domain()}, limits);
                 lifted = problem.lift(last.solutions, cfg.options);
                 times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+                cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
                 if (!last.complete) break;  // one capped run says enough
             }
             std::sort(times.begin(), times.end());
+            std::sort(cpu.begin(), cpu.end());
             std::size_t reported = 0, certified = 0;
             for (const auto& s : lifted)
                 if (problem.report(s)) {
@@ -95,8 +105,8 @@ int main(int argc, char** argv) {
                 }
             char pose[16] = "-";
             if (cfg.spec.formulation != model::Formulation::R1) std::snprintf(pose, sizeof pose, "%zu", last.solutions.size());
-            std::printf("%-10s %-4s %5zu %10.3f %10.3f %10llu %6s %9zu %9zu %9s%s\n", cfg.name.c_str(), name.c_str(),
-                        times.size(), times[times.size() / 2], times.front(),
+            std::printf("%-10s %-4s %5zu %9.3f %9.3f %9.3f %10llu %6s %9zu %9zu %8s%s\n", cfg.name.c_str(), name.c_str(),
+                        times.size(), times[times.size() / 2], times.front(), cpu[cpu.size() / 2],
                         static_cast<unsigned long long>(last.stats.boxes), pose, reported, certified,
                         paper_time(cfg.name, cfg.spec.formulation), last.complete ? "" : "  (stopped by --max-time)");
             std::fflush(stdout);

@@ -10,6 +10,13 @@ add_test(NAME "e2e: example1" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_solve.py
          ${PROJECT_SOURCE_DIR}/configs/example1.yaml ${_e2e}/expected_example1.txt)
 add_test(NAME "e2e: example2" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_solve.py $<TARGET_FILE:cdpr-dgp>
          ${PROJECT_SOURCE_DIR}/configs/example2.yaml ${_e2e}/expected_example2.txt)
+# R2 and R3 must find R1's solutions, certified (the same expected rows).
+foreach(_f R2 R3)
+  foreach(_ex 1 2)
+    add_test(NAME "e2e: example${_ex} ${_f}" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_solve.py $<TARGET_FILE:cdpr-dgp>
+             ${PROJECT_SOURCE_DIR}/configs/example${_ex}.yaml ${_e2e}/expected_example${_ex}.txt --formulation ${_f})
+  endforeach()
+endforeach()
 add_test(NAME "e2e: bad input" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_bad_input.py $<TARGET_FILE:cdpr-dgp>
          ${PROJECT_SOURCE_DIR})
 add_test(NAME "e2e: limit and replace" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_limit.py $<TARGET_FILE:cdpr-dgp>
@@ -37,6 +44,10 @@ else()
   add_test(NAME "e2e mpi: example1 K=3 same as serial"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_mpi_determinism.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${_ex1}
                    --certified 6 3:1000)
+  # R3 under mpirun: the pose solutions merged on the master are lifted to R1 there.
+  add_test(NAME "e2e mpi: example2 R3 K=3 same as serial"
+           COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_mpi_determinism.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${_ex2}
+                   --certified 5 --formulation R3 3:100 3:1000)
   add_test(NAME "e2e mpi: bad input"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_mpi_bad_input.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${PROJECT_SOURCE_DIR})
   add_test(NAME "e2e mpi: summary parallel section"

@@ -48,6 +48,7 @@ def main():
         typo_line = next(i for i, l in enumerate(good.splitlines(), 1) if l.startswith("  lengths:"))
         write("unreachable.yaml", good.replace("  tension_max: 2.0", "  tension_max: 2.0\n  domain: {x1: [100, 200]}"))
         write("syntax.yaml", "robot: [1, 2\n")
+        write("r3_names.yaml", good.replace("  formulation: R1", "  formulation: R1\n  hc4_equations: [5a, 15]"))
         os.mkdir(os.path.join(cwd, "precious"))
         write("precious/notes.txt", "keep me\n")
 
@@ -66,6 +67,8 @@ def main():
         expect_error(binary, cwd, ["sovle", "a.yaml"], "unknown command 'sovle'")
         expect_error(binary, cwd, ["check", example, "--frobnicate"], "unknown option '--frobnicate'")
         expect_error(binary, cwd, [], "no command given")
+        expect_error(binary, cwd, ["solve", example, "--formulation", "R4"], "--formulation needs R1, R2 or R3, got 'R4'")
+        expect_error(binary, cwd, ["check", "r3_names.yaml"], "unknown equation '15' for formulation R1")
         with open(os.path.join(cwd, "precious", "notes.txt"), encoding="utf-8") as f:
             if f.read() != "keep me\n":
                 failures.append("--out precious changed the folder")
@@ -74,13 +77,14 @@ def main():
         if r.returncode != 0 or not r.stdout.startswith(example + ": ok\n") or len(r.stdout.splitlines()) != 2:
             failures.append(f"check on a good config: status {r.returncode}, stdout {r.stdout!r}")
         r = run(binary, ["--help"], cwd)
-        for word in ["solve", "check", "--out", "--quiet", "--help", "--version", "Exit status"]:
+        for word in ["solve", "check", "--out", "--quiet", "--formulation", "--help", "--version", "Exit status"]:
             if r.returncode != 0 or word not in r.stdout:
                 failures.append(f"--help: status {r.returncode} or no mention of {word}")
         r = run(binary, ["--version"], cwd)
         if r.returncode != 0 or not r.stdout.startswith("cdpr-dgp "):
             failures.append(f"--version: status {r.returncode}, stdout {r.stdout!r}")
-        leftovers = sorted(set(os.listdir(cwd)) - {"typo.yaml", "unreachable.yaml", "syntax.yaml", "precious"})
+        leftovers = sorted(set(os.listdir(cwd)) - {"typo.yaml", "unreachable.yaml", "syntax.yaml", "r3_names.yaml",
+                                                 "precious"})
         if leftovers:
             failures.append(f"left behind: {leftovers}")
 

@@ -62,6 +62,8 @@ def main():
             f.write(good.replace("  lengths:", "  lenghts:"))
         with open(os.path.join(cwd, "syntax.yaml"), "w", encoding="utf-8") as f:
             f.write("robot: [1, 2\n")
+        with open(os.path.join(cwd, "r1_names.yaml"), "w", encoding="utf-8") as f:
+            f.write(good.replace("  formulation: R1", "  formulation: R1\n  hc4_equations: [5a, 10a]"))
         os.mkdir(os.path.join(cwd, "precious"))
         with open(os.path.join(cwd, "precious", "notes.txt"), "w", encoding="utf-8") as f:
             f.write("keep me\n")
@@ -73,6 +75,10 @@ def main():
                      f"typo.yaml:{typo_line}: cables.lenghts: unknown key", True)
         expect_error(launch + ["solve", "syntax.yaml"], cwd, env, "syntax.yaml:2: YAML syntax error", True)
         expect_error(launch + ["solve", "missing.yaml", "--quiet"], cwd, env, "missing.yaml: cannot read the config file", True)
+        # --formulation is part of the check: R1's equation names are not R3's.
+        expect_error(launch + ["solve", "r1_names.yaml", "--formulation", "R3"], cwd, env,
+                     "unknown equation '10a' for formulation R3", True)
+        expect_error(launch + ["solve", example, "--formulation", "R5"], cwd, env, "--formulation needs R1, R2 or R3", True)
         # A bad command line: cdpr-dgp alone answers, without mpirun.
         expect_error(launch + ["solve", example, "--frobnicate"], cwd, env, "unknown option '--frobnicate'", True)
         expect_error(launch + ["solve", example, "--bisections-per-job", "0"], cwd, env, "--bisections-per-job needs", True)

@@ -5,8 +5,9 @@ job); each run must exit 0 with a complete summary.json and a solutions.csv with
 in the same sorted order, every coordinate within 1e-9 of the serial one, the same status per
 row and enclosures meeting the serial ones.
 
-Usage: e2e_mpi_determinism.py CDPR_DGP MPIRUN_CDPR CONFIG.yaml [--certified M] RUN...
+Usage: e2e_mpi_determinism.py CDPR_DGP MPIRUN_CDPR CONFIG.yaml [--certified M] [--formulation F] RUN...
   --certified M   the serial run must also find exactly M solutions, all certified
+  --formulation F passed to every solve
 """
 import argparse
 import json
@@ -45,12 +46,14 @@ def main():
     p.add_argument("launcher")
     p.add_argument("config")
     p.add_argument("--certified", type=int)
+    p.add_argument("--formulation")
     p.add_argument("runs", nargs="+")
     a = p.parse_args()
     env = launcher_env(a.binary)
     failures = []
+    extra = ["--formulation", a.formulation] if a.formulation else []
     with tempfile.TemporaryDirectory(prefix="cdpr-e2e-mpi-") as tmp:
-        ref, err = solve([a.binary, "solve", a.config], os.path.join(tmp, "serial"))
+        ref, err = solve([a.binary, "solve", a.config] + extra, os.path.join(tmp, "serial"))
         if err:
             print("FAIL: serial run: " + err)
             sys.exit(1)
@@ -62,7 +65,7 @@ def main():
                 sys.exit(1)
         for run in a.runs:
             k, _, n = run.partition(":")
-            args = [a.launcher, "-np", k, "solve", a.config] + (["--bisections-per-job", n] if n else [])
+            args = [a.launcher, "-np", k, "solve", a.config] + extra + (["--bisections-per-job", n] if n else [])
             got, err = solve(args, os.path.join(tmp, f"k{k}-n{n or 'default'}"), env)
             if err:
                 failures.append(err)

@@ -2,7 +2,7 @@
 """End-to-end: `cdpr-dgp solve CONFIG --out TMP/out` must exit 0, print the table, and write a
 solutions.csv matching the expected rows and a summary.json with every schema-1 key.
 
-Usage: e2e_solve.py CDPR_DGP CONFIG.yaml EXPECTED.txt
+Usage: e2e_solve.py CDPR_DGP CONFIG.yaml EXPECTED.txt [SOLVE_OPTION ...]
 """
 import json
 import os
@@ -56,13 +56,15 @@ def check_summary(path, n):
 
 
 def main():
-    if len(sys.argv) != 4:
+    if len(sys.argv) < 4:
         fail(__doc__)
-    binary, config, expected = sys.argv[1:]
+    binary, config, expected = sys.argv[1:4]
+    options = sys.argv[4:]
     n = expected_count(expected)
     with tempfile.TemporaryDirectory(prefix="cdpr-e2e-") as tmp:
         out = os.path.join(tmp, "out")
-        run = subprocess.run([binary, "solve", config, "--out", out], capture_output=True, text=True, timeout=900)
+        run = subprocess.run([binary, "solve", config, "--out", out] + options, capture_output=True, text=True,
+                             timeout=900)
         sys.stdout.write(run.stdout)
         if run.returncode != 0:
             fail(f"exit status {run.returncode}, stderr: {run.stderr}")

@@ -110,7 +110,7 @@ TEST_CASE("a full config loads with every value", "[io][config]") {
     REQUIRE(c.spec.domain[10]);
     CHECK(c.spec.domain[10]->hi() == 1.5);
     CHECK_FALSE(c.spec.domain[1]);
-    CHECK(c.formulation == "R1");
+    CHECK(c.spec.formulation == cdpr::model::Formulation::R1);
     CHECK(c.options.epsilon == 2.0e-3);
     CHECK(c.options.shaving_delta == 0.05);
     CHECK(c.options.shaving);
@@ -135,7 +135,7 @@ TEST_CASE("optional sections take their defaults", "[io][config]") {
     const cdpr::solve::SearchOptions defaults;
     CHECK_FALSE(c.spec.tension_max);
     for (const auto& d : c.spec.domain) CHECK_FALSE(d);
-    CHECK(c.formulation == "R1");
+    CHECK(c.spec.formulation == cdpr::model::Formulation::R1);
     CHECK(c.options.epsilon == defaults.epsilon);
     CHECK(c.options.shaving == defaults.shaving);
     CHECK(c.options.bisector == defaults.bisector);
@@ -201,9 +201,8 @@ TEST_CASE("bad configs give one-line errors with file, line and key", "[io][conf
         {"number out of range", variant(7, "  lengths: [7.5, 1e999, 9.5]"), "bad.yaml:7: cables.lengths[1]: the number '1e999' is out of the range of a double"},
         {"bad bisector", variant(16, "  bisector: smaer"),
          "bad.yaml:16: solver.bisector: unknown bisector 'smaer' (did you mean smear?); valid: largest_first, smear"},
-        {"formulation not implemented", variant(12, "  formulation: R2"),
-         "bad.yaml:12: solver.formulation: formulation R2 is not implemented yet"},
         {"unknown formulation", variant(12, "  formulation: R4"), "bad.yaml:12: solver.formulation: unknown formulation 'R4'"},
+        {"misspelt formulation", variant(12, "  formulation: r3"), "(did you mean R3?); valid: R1, R2, R3"},
         {"non-integer max_boxes", variant(18, "  max_boxes: 1.5"), "bad.yaml:18: solver.max_boxes: expected a whole number >= 1, got '1.5'"},
         {"negative max_time", variant(17, "  max_time: -5"), "bad.yaml:17: solver.max_time: must be > 0, got '-5'"},
         {"duplicate key", variant(14, "  epsilon: 1.0e-2"), "bad.yaml:14: solver.epsilon: duplicate key"},
@@ -271,6 +270,35 @@ TEST_CASE("contractor and parallel options load, and bad ones are located", "[io
     CHECK(error_of(dir, joined(lines)).find("bad.yaml:26: parallel.bisections_per_job:") != std::string::npos);
     lines[25] = "  bisection_per_job: 10";
     CHECK(error_of(dir, joined(lines)).find("bad.yaml:26: parallel.bisection_per_job: unknown key (did you mean 'bisections_per_job'?)") != std::string::npos);
+}
+
+TEST_CASE("R2 and R3 load, with their own equation names", "[io][config]") {
+    TempDir dir;
+    for (const char* f : {"R2", "R3"}) {
+        INFO(f);
+        std::vector<std::string> lines(kValid.begin(), kValid.end());
+        lines[11] = std::string("  formulation: ") + f;
+        const std::string minor = f == std::string("R2") ? "11b" : "15";
+        lines.push_back("  hc4_equations: [5a, 6b, " + minor + "]");  // 19
+        const Config c = load_config(dir.write("r.yaml", joined(lines)));
+        CHECK(cdpr::model::to_string(c.spec.formulation) == std::string(f));
+        const cdpr::model::DgpProblem p(c.spec);
+        CHECK(p.system().num_vars() == 9);
+        CHECK(p.system().tape.num_equations() == 9);
+        CHECK(p.system().hc4_equations == std::vector<int>{0, 4, 6});
+        CHECK(p.searched_domain().size() == 12);  // the tensions searched are R1's
+        CHECK(p.searched_domain()[10].hi() == 1.5);
+        // R1's names are not R2's or R3's.
+        lines[18] = "  hc4_equations: [10a]";
+        const Config bad = load_config(dir.write("r2.yaml", joined(lines)));
+        try {
+            cdpr::model::DgpProblem q(bad.spec);
+            FAIL("accepted 10a");
+        } catch (const std::invalid_argument& e) {
+            CHECK(bad.locate(e.what()).find("r2.yaml:19: solver.hc4_equations: unknown equation '10a' for formulation " +
+                                            std::string(f)) != std::string::npos);
+        }
+    }
 }
 
 TEST_CASE("a missing or unreadable file is a ConfigError naming it", "[io][config]") {

@@ -23,8 +23,7 @@ public:
 struct Config {
     std::string name;                 // the file's stem: results go to results/<name>/
     std::filesystem::path path;       // as given
-    model::ProblemSpec spec;
-    std::string formulation = "R1";
+    model::ProblemSpec spec;  // spec.formulation: solver.formulation
     solve::SearchOptions options;
     solve::Limits limits;
     parallel::MasterOptions parallel;  // used when run with more than one MPI rank

@@ -10,6 +10,7 @@
 
 #include "cdpr/model/canonical_robot.hpp"
 #include "cdpr/model/formulation.hpp"
+#include "cdpr/model/pose_filter.hpp"
 #include "cdpr/model/stability.hpp"
 #include "cdpr/solve/search_options.hpp"
 #include "cdpr/solve/solution.hpp"
@@ -30,6 +31,7 @@ struct ProblemSpec {
     // empty: the formulation's default (default_equations).
     std::vector<std::string> hc4_equations, shaving_equations;
     bool redundant_equations = false;  // add the formulation's redundant equations (HC4 only)
+    PoseFilter pose_filter = PoseFilter::Equilibrium;  // R2, R3: the box filter (pose_filter.hpp)
 };
 
 // A solution in the input frame.
@@ -61,8 +63,11 @@ public:
     const CanonicalRobot& canonical() const { return robot_; }
     const CanonicalFrame& frame() const { return frame_; }
     double tension_max() const { return tension_max_; }
-    // The box searched (canonical frame) and the box requested (input frame).
+    // The box system() searches (canonical frame; the search starts from it), the same box over
+    // all 12 unknowns (for R2 and R3 the tensions are those their filter admits) and the box
+    // requested (input frame).
     const interval::Box& canonical_domain() const { return system_.domain; }
+    const interval::Box& searched_domain() const { return r1_.domain; }
     const interval::Box& requested_domain() const { return requested_; }
 
     // The solutions of system() as R1 solutions (12 unknowns, R1's certificate), de-duplicated

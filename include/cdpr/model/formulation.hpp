@@ -24,4 +24,10 @@ solve::System build_system(Formulation f, const CanonicalRobot& robot, const int
 // The names of the equations of build_system, in tape order (the names the config uses).
 std::vector<std::string> equation_names(Formulation f, bool redundant);
 
+// The equations HC4 revises when the config names none: all of R1's; for R2 and R3 only (5) and
+// (6), measured fastest (README "Formulations"): HC4 on the degree 4-5 minors prunes almost
+// nothing, as the paper found (Sec. 4.6); Newton uses them. With `redundant`, also the
+// redundant equations (they are there for HC4).
+std::vector<std::string> default_hc4_equations(Formulation f, bool redundant);
+
 }  // namespace cdpr::model

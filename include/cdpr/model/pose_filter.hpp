@@ -1,0 +1,36 @@
+#pragma once
+// The box filter of R2 and R3, which have no tension unknowns (filter F1's tension test, paper
+// Sec. 4.6), on pose boxes x1 .. z3:
+// 1. the tensions within the range searched (R1's: [0, tension_max] by default) that some pose
+//    of the box can balance, from the force rows (10a)-(10c) (enclose_tensions); when none can,
+//    some tension is certainly negative or above its bound for every pose: the box is discarded;
+// 2. (Equilibrium, the default) HC4 of R1's six equilibrium equations (10a)-(10f) over the box
+//    times those tensions, which narrows the pose and may prove the box empty.
+// Sound: an equilibrium with tensions in range, in the box, satisfies both. Where the tension
+// system is singular step 1 narrows nothing, and the box is kept unless step 2 empties it.
+// Step 2 costs about a fifth more per box and prunes what the minors of R2 and R3 cannot
+// (README "Formulations": Example 2, R3 259,439 -> 39,099 boxes; R2 from not finishing to 54,583).
+#include <array>
+#include <memory>
+
+#include "cdpr/interval/box.hpp"
+#include "cdpr/model/canonical_robot.hpp"
+
+namespace cdpr::model {
+
+enum class PoseFilter { Tensions, Equilibrium };
+
+class PoseBoxFilter {
+public:
+    PoseBoxFilter(const CanonicalRobot& robot, const std::array<interval::Interval, 3>& tension_range, PoseFilter kind);
+    // Narrows the pose box (9 intervals); false when it holds no equilibrium with tensions in range.
+    bool operator()(interval::Box& pose) const;
+
+private:
+    struct Equilibrium;  // R1's tape and its HC4 on (10a)-(10f)
+    CanonicalRobot robot_;
+    std::array<interval::Interval, 3> range_;
+    std::shared_ptr<const Equilibrium> equilibrium_;  // null for PoseFilter::Tensions; shared by copies
+};
+
+}  // namespace cdpr::model

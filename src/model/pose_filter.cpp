@@ -1,0 +1,41 @@
+#include "cdpr/model/pose_filter.hpp"
+
+#include "cdpr/model/formulation_r1.hpp"
+#include "cdpr/model/tension_filter.hpp"
+#include "cdpr/solve/hc4_contractor.hpp"
+#include "cdpr/solve/search_options.hpp"
+
+namespace cdpr::model {
+
+using interval::Box;
+using interval::Interval;
+
+struct PoseBoxFilter::Equilibrium {
+    solve::System r1;
+    solve::Hc4Contractor hc4;  // points into r1's tape: this struct never moves (held by a shared_ptr)
+    Equilibrium(const CanonicalRobot& robot, const Box& domain)
+        : r1(build_r1(robot, domain)), hc4(r1.tape, {6, 7, 8, 9, 10, 11}, solve::SearchOptions{}.hc4_ratio) {}
+};
+
+PoseBoxFilter::PoseBoxFilter(const CanonicalRobot& robot, const std::array<Interval, 3>& tension_range, PoseFilter kind)
+    : robot_(robot), range_(tension_range) {
+    if (kind == PoseFilter::Equilibrium) equilibrium_ = std::make_shared<const Equilibrium>(robot, Box(12));
+}
+
+bool PoseBoxFilter::operator()(Box& pose) const {
+    Box y(12);
+    for (int i = 0; i < 9; ++i) y[i] = pose[i];
+    for (int i = 0; i < 3; ++i) y[9 + i] = range_[i];
+    if (!contract_tensions(robot_, y)) return false;
+    if (!equilibrium_) return true;
+    // One workspace per thread: the filter is const and may be shared by several searches.
+    thread_local expr::Workspace w;
+    const expr::Tape& tape = equilibrium_->r1.tape;
+    if (w.v.size() != static_cast<std::size_t>(tape.num_nodes())) tape.prepare(w);
+    int rounds = 0;
+    if (!equilibrium_->hc4.contract(y, w, rounds)) return false;
+    for (int i = 0; i < 9; ++i) pose[i] = y[i];
+    return true;
+}
+
+}  // namespace cdpr::model
