@@ -24,8 +24,6 @@ bool parse_formulation(const std::string& s, Formulation& out) {
     return false;
 }
 
-int num_unknowns(Formulation f) { return f == Formulation::R1 ? 12 : 9; }
-
 solve::System build_system(Formulation f, const CanonicalRobot& robot, const interval::Box& domain, bool redundant) {
     switch (f) {
         case Formulation::R1: return build_r1(robot, domain, redundant);

@@ -59,7 +59,6 @@ public:
 
     // The system searched: R1's 12 unknowns, or R2's or R3's 9 pose unknowns.
     const solve::System& system() const { return system_; }
-    Formulation formulation() const { return spec_.formulation; }
     const CanonicalRobot& canonical() const { return robot_; }
     const CanonicalFrame& frame() const { return frame_; }
     double tension_max() const { return tension_max_; }

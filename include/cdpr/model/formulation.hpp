@@ -14,11 +14,9 @@ enum class Formulation { R1, R2, R3 };
 const char* to_string(Formulation f);
 bool parse_formulation(const std::string& s, Formulation& out);
 
-// The unknowns of the formulation's system: 12 for R1, the 9 pose coordinates for R2 and R3.
-int num_unknowns(Formulation f);
-
-// The formulation's equations over `domain` (num_unknowns(f) intervals); with `redundant`, the
-// extra equations HC4 uses and Newton does not (see each formulation's header).
+// The formulation's equations over `domain` (12 intervals for R1, the 9 pose ones for R2 and
+// R3); with `redundant`, the extra equations HC4 uses and Newton does not (see each
+// formulation's header).
 solve::System build_system(Formulation f, const CanonicalRobot& robot, const interval::Box& domain, bool redundant);
 
 // The names of the equations of build_system, in tape order (the names the config uses).
