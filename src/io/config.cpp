@@ -1,5 +1,6 @@
 #include "cdpr/io/config.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -25,7 +26,7 @@ const std::vector<std::string> kSolverKeys = {"formulation",    "epsilon",      
                                               "shaving",        "bisector",      "max_time",
                                               "max_boxes",      "hc4_equations", "shaving_equations",
                                               "redundant_equations", "hc4_ratio", "fixpoint_ratio",
-                                              "newton_iterations"};
+                                              "newton_iterations", "r2_tension_equations"};
 const std::vector<std::string> kFormulations = {"R1", "R2", "R3"};
 const std::vector<std::string> kBisectors = {"largest_first", "smear"};
 
@@ -134,6 +135,13 @@ void read_solver(const YamlField& solver, Config& c) {
     if (auto f = solver.optional("shaving_equations"))
         c.spec.shaving_equations = f->strings("a list of equation names");
     if (auto f = solver.optional("redundant_equations")) c.spec.redundant_equations = f->boolean();
+    if (auto f = solver.optional("r2_tension_equations")) {
+        std::vector<std::string> rows = f->strings("a list of equation names");
+        std::sort(rows.begin(), rows.end());
+        if (rows == std::vector<std::string>{"10a", "10b", "10c"}) c.spec.r2_tensions = model::R2Tensions::Forces;
+        else if (rows == std::vector<std::string>{"10a", "10d", "10e"}) c.spec.r2_tensions = model::R2Tensions::Paper;
+        else f->fail("R2 solves the tensions from [10a, 10b, 10c] (the forces) or [10a, 10d, 10e] (the paper's)");
+    }
     auto ratio = [](const YamlField& f) {
         const double r = f.positive_number();
         if (!(r < 1.0)) f.fail("must be a number in (0, 1), got " + std::to_string(r));

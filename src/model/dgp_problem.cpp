@@ -32,16 +32,18 @@ std::array<Interval, 3> sphere_box(const Vec3& a, double rho) {
 }
 
 // Equation names to tape indices; the message names the config key, for the line number.
-std::vector<int> equation_indices(const std::vector<std::string>& wanted, Formulation f, bool redundant, const char* key) {
-    const std::vector<std::string> names = equation_names(f, redundant);
+std::vector<int> equation_indices(const std::vector<std::string>& wanted, const ProblemSpec& spec, const char* key) {
+    const Formulation f = spec.formulation;
+    const bool redundant = spec.redundant_equations;
+    const std::vector<std::string> names = equation_names(f, redundant, spec.r2_tensions);
     std::vector<int> out;
     for (const std::string& w : wanted) {
         const auto it = std::find(names.begin(), names.end(), w);
         if (it == names.end()) {
             std::string valid, extra;
             for (const std::string& n : names) valid += (valid.empty() ? "" : " ") + n;
-            const std::vector<std::string> all = equation_names(f, true);
-            for (auto e = all.begin() + static_cast<long>(equation_names(f, false).size()); e != all.end(); ++e)
+            const std::vector<std::string> all = equation_names(f, true, spec.r2_tensions);
+            for (auto e = all.begin() + static_cast<long>(equation_names(f, false, spec.r2_tensions).size()); e != all.end(); ++e)
                 extra += (extra.empty() ? "" : " ") + *e;
             throw std::invalid_argument(std::string(key) + ": unknown equation '" + w + "' for formulation " + to_string(f) +
                                         "; valid: " + valid +
@@ -92,13 +94,13 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
         // The pose unknowns only; the tensions enter through the filter, over the same range as R1's.
         Box pose(9);
         for (int i = 0; i < 9; ++i) pose[i] = canonical[i];
-        system_ = build_system(f, robot_, pose, spec.redundant_equations);
+        system_ = build_system(f, robot_, pose, spec.redundant_equations, spec.r2_tensions);
         system_.box_filter = PoseBoxFilter(robot_, {canonical[9], canonical[10], canonical[11]}, spec.pose_filter);
     }
-    const std::vector<std::string>& hc4 = spec.hc4_equations.empty() ? default_hc4_equations(f, spec.redundant_equations) : spec.hc4_equations;
-    system_.hc4_equations = equation_indices(hc4, f, spec.redundant_equations, "solver.hc4_equations");
-    system_.shaving_equations =
-        equation_indices(spec.shaving_equations, f, spec.redundant_equations, "solver.shaving_equations");
+    const std::vector<std::string>& hc4 =
+        spec.hc4_equations.empty() ? default_hc4_equations(f, spec.redundant_equations, spec.r2_tensions) : spec.hc4_equations;
+    system_.hc4_equations = equation_indices(hc4, spec, "solver.hc4_equations");
+    system_.shaving_equations = equation_indices(spec.shaving_equations, spec, "solver.shaving_equations");
 }
 
 std::vector<solve::Solution> DgpProblem::lift(const std::vector<solve::Solution>& found,

@@ -1,7 +1,6 @@
 #include "cdpr/model/formulation.hpp"
 
 #include "cdpr/model/formulation_r1.hpp"
-#include "cdpr/model/formulation_r2.hpp"
 #include "cdpr/model/formulation_r3.hpp"
 
 namespace cdpr::model {
@@ -24,26 +23,27 @@ bool parse_formulation(const std::string& s, Formulation& out) {
     return false;
 }
 
-solve::System build_system(Formulation f, const CanonicalRobot& robot, const interval::Box& domain, bool redundant) {
+solve::System build_system(Formulation f, const CanonicalRobot& robot, const interval::Box& domain, bool redundant,
+                           R2Tensions r2) {
     switch (f) {
         case Formulation::R1: return build_r1(robot, domain, redundant);
-        case Formulation::R2: return build_r2(robot, domain, redundant);
+        case Formulation::R2: return build_r2(robot, domain, redundant, r2);
         case Formulation::R3: return build_r3(robot, domain, redundant);
     }
     return {};
 }
 
-std::vector<std::string> equation_names(Formulation f, bool redundant) {
+std::vector<std::string> equation_names(Formulation f, bool redundant, R2Tensions r2) {
     switch (f) {
         case Formulation::R1: return r1_equation_names(redundant);
-        case Formulation::R2: return r2_equation_names(redundant);
+        case Formulation::R2: return r2_equation_names(redundant, r2);
         case Formulation::R3: return r3_equation_names(redundant);
     }
     return {};
 }
 
-std::vector<std::string> default_hc4_equations(Formulation f, bool redundant) {
-    std::vector<std::string> names = equation_names(f, redundant);
+std::vector<std::string> default_hc4_equations(Formulation f, bool redundant, R2Tensions r2) {
+    std::vector<std::string> names = equation_names(f, redundant, r2);
     if (f != Formulation::R1) names.erase(names.begin() + 6, names.begin() + 9);  // the three minors
     return names;
 }

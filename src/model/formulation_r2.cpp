@@ -7,19 +7,20 @@ namespace cdpr::model {
 
 namespace {
 template <class T, class Lift>
-std::array<T, 9> r2_all(const CanonicalRobot& r, const T* y, Lift lift) {
+std::array<T, 9> r2_all(const CanonicalRobot& r, const T* y, Lift lift, R2Tensions rows) {
     std::array<T, 9> f;
     const auto geometric = detail::geometric_equations<T>(r, y, lift);
-    const auto eliminated = detail::r2_equations<T>(r, y, lift);
+    const auto eliminated = rows == R2Tensions::Forces ? detail::r2_force_equations<T>(r, y, lift)
+                                                       : detail::r2_paper_equations<T>(r, y, lift);
     std::copy(geometric.begin(), geometric.end(), f.begin());
     std::copy(eliminated.begin(), eliminated.end(), f.begin() + 6);
     return f;
 }
 }  // namespace
 
-solve::System build_r2(const CanonicalRobot& robot, const interval::Box& domain, bool redundant) {
+solve::System build_r2(const CanonicalRobot& robot, const interval::Box& domain, bool redundant, R2Tensions rows) {
     return detail::build_pose_system(domain, [&](const expr::Expr* y, auto lift) {
-        const auto f = r2_all<expr::Expr>(robot, y, lift);
+        const auto f = r2_all<expr::Expr>(robot, y, lift, rows);
         std::vector<expr::Expr> equations(f.begin(), f.end());
         if (redundant)
             for (int pole : {1, 2}) equations.push_back(detail::moment_minor<expr::Expr>(robot, y, lift, pole));
@@ -27,14 +28,16 @@ solve::System build_r2(const CanonicalRobot& robot, const interval::Box& domain,
     });
 }
 
-std::vector<std::string> r2_equation_names(bool redundant) {
-    std::vector<std::string> names = {"5a", "5b", "5c", "6a", "6b", "6c", "11b", "11c", "11f"};
+std::vector<std::string> r2_equation_names(bool redundant, R2Tensions rows) {
+    std::vector<std::string> names = {"5a", "5b", "5c", "6a", "6b", "6c"};
+    if (rows == R2Tensions::Forces) names.insert(names.end(), {"11d", "11e", "11f"});
+    else names.insert(names.end(), {"11b", "11c", "11f"});
     if (redundant) names.insert(names.end(), {"16", "17"});
     return names;
 }
 
-std::array<double, 9> r2_residuals(const CanonicalRobot& robot, const double* pose) {
-    return r2_all<double>(robot, pose, [](double c) { return c; });
+std::array<double, 9> r2_residuals(const CanonicalRobot& robot, const double* pose, R2Tensions rows) {
+    return r2_all<double>(robot, pose, [](double c) { return c; }, rows);
 }
 
 }  // namespace cdpr::model

@@ -21,7 +21,7 @@ solve::System build_r3(const CanonicalRobot& robot, const interval::Box& domain,
         const auto f = r3_equations<expr::Expr>(robot, y, lift);
         std::vector<expr::Expr> equations(f.begin(), f.end());
         if (redundant) {
-            const auto extra = detail::r2_equations<expr::Expr>(robot, y, lift);
+            const auto extra = detail::r2_paper_equations<expr::Expr>(robot, y, lift);
             equations.insert(equations.end(), {extra[0], extra[1]});
         }
         return equations;

@@ -37,23 +37,27 @@ T moment_minor(const CanonicalRobot& r, const T* y, Lift lift, int pole) {
     return gy * (mi[1] * mj[2] - mi[2] * mj[1]) - gx * (mi[2] * mj[0] - mi[0] * mj[2]);
 }
 
-// R2 (Sec. 3.3): (10a), (10d), (10e) solved for t_i = tau_i / rho_i by Cramer's rule and put into
-// (10b), (10c), (10f). With the pole at A1 = 0, m_1 = 0 and the tension system is
+// R2 (Sec. 3.3): three equilibrium equations solved for t_i = tau_i / rho_i by Cramer's rule and
+// put into the other three. Denominators are cleared: kept, the quotients are unbounded on every
+// box where the determinant may vanish, which is a large part of any domain, and there HC4 could
+// narrow nothing and Krawczyk would have no bounded Jacobian; cleared, the equations are
+// polynomials, bounded on every box. The price is extra roots where the tension system is
+// singular, which are not equilibria in general: the lift to R1 (lift_to_r1.hpp) rejects them,
+// and the tension filter keeps, rather than discards, the boxes where that system is singular.
+// On Example 2 such roots fill whole curves (README "Formulations"), which the pose filter's
+// step 2 removes.
+//
+// The paper's rows (10a), (10d), (10e). With the pole at A1 = 0, m_1 = 0 and the system is
 //   [c1x c2x c3x; 0 m2x m3x; 0 m2y m3y] t = Q (0, g_y, -g_x),   determinant x1 D,
 //   D = m2x m3y - m3x m2y,   t2 = Q N2 / D,   t3 = Q N3 / D,   t1 = -(c2x t2 + c3x t3) / x1,
 //   N2 = g_y m3y + g_x m3x,  N3 = -(g_x m2x + g_y m2y).
-// Denominators are cleared: (10b) and (10c) are multiplied by x1 D / Q, (10f) by D / Q. Kept,
-// the quotients are unbounded on every box where x1 or D may vanish, which is a large part of
-// any domain (x1 spans [-rho1, rho1]): there HC4 could not narrow anything and Krawczyk would
-// have no bounded Jacobian. Cleared, the equations are polynomials (degree 5, 5, 4), bounded on
-// every box. The price is extra roots where x1 D = 0 (the tension system is singular), which are
-// not equilibria in general: the lift to R1 (lift_to_r1.hpp) rejects them, and the tension filter
-// keeps, rather than discards, the boxes where that system is singular.
+// (10b) and (10c) are multiplied by x1 D / Q, (10f), which lacks t1, by D / Q only:
 //   (11b')  (x1 c2y - y1 c2x) N2 + (x1 c3y - y1 c3x) N3 = 0
 //   (11c')  (x1 c2z - z1 c2x) N2 + (x1 c3z - z1 c3x) N3 - x1 D = 0
 //   (11f')  m2z N2 + m3z N3 = 0        (= -(15): the same minor, built from N2, N3)
+// of degree 5, 5, 4.
 template <class T, class Lift>
-std::array<T, 3> r2_equations(const CanonicalRobot& r, const T* y, Lift lift) {
+std::array<T, 3> r2_paper_equations(const CanonicalRobot& r, const T* y, Lift lift) {
     const Vec3 origin = Vec3::Zero();
     const std::array<T, 3> m2 = line_moment<T>(r, y, lift, 1, origin), m3 = line_moment<T>(r, y, lift, 2, origin);
     const std::array<T, 2> gb1 = center_of_mass_xy_from_b1<T>(r, y, lift);
@@ -70,6 +74,30 @@ std::array<T, 3> r2_equations(const CanonicalRobot& r, const T* y, Lift lift) {
     return {(x1 * c2[1] - y1 * c2[0]) * N2 + (x1 * c3[1] - y1 * c3[0]) * N3,
             (x1 * c2[2] - z1 * c2[0]) * N2 + (x1 * c3[2] - z1 * c3[0]) * N3 - x1 * D,
             m2[2] * N2 + m3[2] * N3};
+}
+
+// The force rows (10a)-(10c) instead: A t = Q e_z with A = [c1 c2 c3], so t_i = Q n_i / det A
+// with n = ((c2 x c3)_z, (c3 x c1)_z, (c1 x c2)_z) (A's adjugate times e_z) and
+// det A = sum_i c_iz n_i, singular only where the three cables are coplanar. Into the moment rows
+// (10d)-(10f) (about A1, so m_1 = 0), times det A / Q:
+//   (11d)  m2x n2 + m3x n3 - g_y det A = 0
+//   (11e)  m2y n2 + m3y n3 + g_x det A = 0
+//   (11f)  m2z n2 + m3z n3 = 0
+// of degree 5, 5, 3. They vanish together where n = 0 (and so det A = 0): where the three cables
+// project onto parallel lines of the horizontal plane.
+template <class T, class Lift>
+std::array<T, 3> r2_force_equations(const CanonicalRobot& r, const T* y, Lift lift) {
+    T c[3][3];
+    for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) c[i][k] = y[3 * i + k] - lift(r.a[i](k));
+    auto cross_z = [&](int i, int j) { return c[i][0] * c[j][1] - c[i][1] * c[j][0]; };
+    const T n1 = cross_z(1, 2), n2 = cross_z(2, 0), n3 = cross_z(0, 1);
+    const T det = c[0][2] * n1 + c[1][2] * n2 + c[2][2] * n3;
+    const Vec3 origin = Vec3::Zero();
+    const std::array<T, 3> m2 = line_moment<T>(r, y, lift, 1, origin), m3 = line_moment<T>(r, y, lift, 2, origin);
+    const std::array<T, 2> gb1 = center_of_mass_xy_from_b1<T>(r, y, lift);
+    const T gx = y[0] + gb1[0], gy = y[1] + gb1[1];
+    return {m2[0] * n2 + m3[0] * n3 - gy * det, m2[1] * n2 + m3[1] * n3 + gx * det, m2[2] * n2 + m3[2] * n3};
 }
 
 }  // namespace cdpr::model::detail

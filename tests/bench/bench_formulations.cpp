@@ -3,8 +3,9 @@
 // fastest, the median process CPU time (steadier than wall time on a shared machine),
 // boxes processed, the pose solutions found before the lift (R2, R3), the solutions reported
 // and how many are certified, and the paper's time (ALIAS, 2-core 2010 laptop, serial column).
+// R2 solves the tensions from the force rows (our default), R2p from the paper's (10a), (10d), (10e).
 // Not a test: run it on a quiet machine.
-//   build/tests/bench/bench_formulations [--repeat N] [--max-time S] [--formulations R1,R3]
+//   build/tests/bench/bench_formulations [--repeat N] [--max-time S] [--formulations R1,R2,R2p,R3]
 //        [--redundant] [--shaving] [--hc4 5a,5b,...] [--shaving-equations 5a,...]
 //        [--tension-filter-only] [CONFIG.yaml ...]
 // --tension-filter-only: R2 and R3 filter with the tension test alone (pose_filter.hpp, step 1).
@@ -32,12 +33,12 @@ std::vector<std::string> split(const std::string& s) {
     return out;
 }
 
-// Tables 3 and 4 of the paper (serial routines); "-": did not finish.
-const char* paper_time(const std::string& config, model::Formulation f) {
+// Tables 3 and 4 of the paper (serial routines); "-": did not finish. The paper's R2 is R2p here.
+const char* paper_time(const std::string& config, model::Formulation f, bool paper_r2) {
     const bool ex1 = config == "example1", ex2 = config == "example2";
     switch (f) {
         case model::Formulation::R1: return ex1 ? "202" : ex2 ? "21" : "";
-        case model::Formulation::R2: return ex1 ? "97" : ex2 ? "-" : "";
+        case model::Formulation::R2: return !paper_r2 ? "" : ex1 ? "97" : ex2 ? "-" : "";
         case model::Formulation::R3: return ex1 ? "101" : ex2 ? "63" : "";
     }
     return "";
@@ -50,7 +51,7 @@ int main(int argc, char** argv) {
     double max_time = 120.0;
     bool redundant = false, shaving = false;
     model::PoseFilter pose_filter = model::PoseFilter::Equilibrium;
-    std::vector<std::string> configs, hc4, shaving_equations, formulations = {"R1", "R2", "R3"};
+    std::vector<std::string> configs, hc4, shaving_equations, formulations = {"R1", "R2", "R2p", "R3"};
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const bool has_value = i + 1 < argc;
@@ -77,7 +78,9 @@ int main(int argc, char** argv) {
         solve::Limits limits;
         limits.max_time_s = max_time;
         for (const std::string& name : formulations) {
-            if (!model::parse_formulation(name, cfg.spec.formulation)) {
+            // R2p: R2 with the paper's tension rows (10a), (10d), (10e).
+            cfg.spec.r2_tensions = name == "R2p" ? model::R2Tensions::Paper : model::R2Tensions::Forces;
+            if (!model::parse_formulation(name == "R2p" ? "R2" : name, cfg.spec.formulation)) {
                 std::fprintf(stderr, "unknown formulation %s\n", name.c_str());
                 return 2;
             }
@@ -108,7 +111,7 @@ int main(int argc, char** argv) {
             std::printf("%-10s %-4s %5zu %9.3f %9.3f %9.3f %10llu %6s %9zu %9zu %8s%s\n", cfg.name.c_str(), name.c_str(),
                         times.size(), times[times.size() / 2], times.front(), cpu[cpu.size() / 2],
                         static_cast<unsigned long long>(last.stats.boxes), pose, reported, certified,
-                        paper_time(cfg.name, cfg.spec.formulation), last.complete ? "" : "  (stopped by --max-time)");
+                        paper_time(cfg.name, cfg.spec.formulation, name == "R2p"), last.complete ? "" : "  (stopped by --max-time)");
             std::fflush(stdout);
         }
     }

@@ -278,7 +278,7 @@ TEST_CASE("R2 and R3 load, with their own equation names", "[io][config]") {
         INFO(f);
         std::vector<std::string> lines(kValid.begin(), kValid.end());
         lines[11] = std::string("  formulation: ") + f;
-        const std::string minor = f == std::string("R2") ? "11b" : "15";
+        const std::string minor = f == std::string("R2") ? "11d" : "15";
         lines.push_back("  hc4_equations: [5a, 6b, " + minor + "]");  // 19
         const Config c = load_config(dir.write("r.yaml", joined(lines)));
         CHECK(cdpr::model::to_string(c.spec.formulation) == std::string(f));
@@ -288,6 +288,19 @@ TEST_CASE("R2 and R3 load, with their own equation names", "[io][config]") {
         CHECK(p.system().hc4_equations == std::vector<int>{0, 4, 6});
         CHECK(p.searched_domain().size() == 12);  // the tensions searched are R1's
         CHECK(p.searched_domain()[10].hi() == 1.5);
+        if (f == std::string("R2")) {  // the paper's tension rows: other names
+            std::vector<std::string> paper = lines;
+            paper.push_back("  r2_tension_equations: [10e, 10a, 10d]");
+            const Config c2 = load_config(dir.write("r2p.yaml", joined(paper)));
+            CHECK(c2.spec.r2_tensions == cdpr::model::R2Tensions::Paper);
+            CHECK_THROWS_AS(cdpr::model::DgpProblem(c2.spec), std::invalid_argument);  // 11d is not among them
+            paper[18] = "  hc4_equations: [5a, 6b, 11b]";
+            CHECK(cdpr::model::DgpProblem(load_config(dir.write("r2p.yaml", joined(paper))).spec).system().hc4_equations ==
+                  std::vector<int>{0, 4, 6});
+            paper.back() = "  r2_tension_equations: [10a, 10b, 10f]";
+            CHECK(error_of(dir, joined(paper)).find("bad.yaml:20: solver.r2_tension_equations: R2 solves the tensions from") !=
+                  std::string::npos);
+        }
         // R1's names are not R2's or R3's.
         lines[18] = "  hc4_equations: [10a]";
         const Config bad = load_config(dir.write("r2.yaml", joined(lines)));

@@ -26,8 +26,10 @@ struct Solved {
     bool complete = false;
 };
 
-Solved solve_with(model::ProblemSpec spec, Formulation f, std::uint64_t max_boxes = 3000000) {
+Solved solve_with(model::ProblemSpec spec, Formulation f, std::uint64_t max_boxes = 3000000,
+                  model::R2Tensions r2 = model::R2Tensions::Forces) {
     spec.formulation = f;
+    spec.r2_tensions = r2;
     const model::DgpProblem p(spec);
     solve::SerialDriver driver(p.system(), {});
     solve::Limits limits;
@@ -83,10 +85,12 @@ TEST_CASE("R2 and R3 equations vanish at equilibria; (11f') is -(15)", "[model][
         ++cases;
         const model::DgpProblem p(known->spec);
         const auto y = test::to_canonical(p, known->pose);
-        const auto r2 = model::r2_residuals(p.canonical(), y.data());
+        const auto r2 = model::r2_residuals(p.canonical(), y.data(), model::R2Tensions::Forces);
+        const auto r2p = model::r2_residuals(p.canonical(), y.data(), model::R2Tensions::Paper);
         const auto r3 = model::r3_residuals(p.canonical(), y.data());
         for (int e = 0; e < 9; ++e) {
             CHECK(std::fabs(r2[e]) < 1e-8);
+            CHECK(std::fabs(r2p[e]) < 1e-8);
             CHECK(std::fabs(r3[e]) < 1e-8);
         }
         // The tensions come back from the pose alone.
@@ -95,10 +99,12 @@ TEST_CASE("R2 and R3 equations vanish at equilibria; (11f') is -(15)", "[model][
         // Away from the equilibrium the equations are not all zero, and (11f') = -(15) anywhere.
         std::array<double, 9> q;
         for (double& v : q) v = u(rng);
-        const auto f2 = model::r2_residuals(p.canonical(), q.data());
+        const auto f2 = model::r2_residuals(p.canonical(), q.data(), model::R2Tensions::Forces);
+        const auto f2p = model::r2_residuals(p.canonical(), q.data(), model::R2Tensions::Paper);
         const auto f3 = model::r3_residuals(p.canonical(), q.data());
-        CHECK(f2[8] == Approx(-f3[6]).epsilon(1e-9));
+        CHECK(f2p[8] == Approx(-f3[6]).epsilon(1e-9));
         CHECK(std::fabs(f3[7]) + std::fabs(f3[8]) > 1e-6);
+        CHECK(std::fabs(f2[6]) + std::fabs(f2[7]) > 1e-6);
     }
 }
 
@@ -110,7 +116,7 @@ TEST_CASE("R2 and R3 systems: 9 unknowns, named equations, redundant minors for 
         const model::DgpProblem p(spec);
         CHECK(p.system().num_vars() == 9);
         CHECK(p.system().tape.num_equations() == 11);
-        CHECK(model::equation_names(f, true).size() == 11);
+        CHECK(model::equation_names(f, true, spec.r2_tensions).size() == 11);
         // Default HC4: (5), (6) and the redundant pair, not the three minors.
         CHECK(p.system().hc4_equations == std::vector<int>{0, 1, 2, 3, 4, 5, 9, 10});
         for (int i = 0; i < 9; ++i) CHECK(p.canonical_domain()[i].subset_of(p.searched_domain()[i]));
@@ -188,6 +194,12 @@ TEST_CASE("Example 1: R1, R2 and R3 return the same 6 certified equilibria", "[m
 
 TEST_CASE("Example 2: R1, R2 and R3 return the same 5 certified equilibria", "[model][formulations][e2e]") {
     check_formulations_agree(test::paper_example(2));
+    // R2 with the paper's tension rows too.
+    const auto spec = test::paper_example(2);
+    const model::DgpProblem p(spec);
+    const Solved paper = solve_with(spec, Formulation::R2, 3000000, model::R2Tensions::Paper);
+    REQUIRE(paper.complete);
+    check_same(p, solve_with(spec, Formulation::R1).r1, paper.r1, "R2, rows 10a 10d 10e");
 }
 
 TEST_CASE("random robots with a known equilibrium: R1, R2 and R3 agree and find it", "[model][formulations][property]") {

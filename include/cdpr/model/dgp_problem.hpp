@@ -24,6 +24,7 @@ extern const std::array<const char*, kUnknowns> kUnknownNames;  // x1 .. z3, tau
 struct ProblemSpec {
     Instance instance;
     Formulation formulation = Formulation::R1;
+    R2Tensions r2_tensions = R2Tensions::Forces;  // R2: which rows of (10) give the tensions
     std::optional<double> tension_max;  // default 2 |load|
     // Bounds of any unknown in the input frame (pose) or in N (tensions), by index in kUnknownNames.
     std::array<std::optional<interval::Interval>, kUnknowns> domain;

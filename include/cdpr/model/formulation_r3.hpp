@@ -13,7 +13,8 @@
 namespace cdpr::model {
 
 // The 9 equations in the order (5a-c), (6a-c), (15), (16), (17) over `domain` (9 intervals); with
-// `redundant`, R2's (11b') and (11c') (two more minors of M, see formulation_r2.hpp) for HC4.
+// `redundant`, the paper's R2 equations (11b') and (11c') (two more minors of M, see
+// formulation_r2.hpp) for HC4.
 solve::System build_r3(const CanonicalRobot& robot, const interval::Box& domain, bool redundant = false);
 
 // 5a 5b 5c 6a 6b 6c 15 16 17, then with `redundant` 11b 11c.
