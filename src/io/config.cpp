@@ -26,7 +26,7 @@ const std::vector<std::string> kSolverKeys = {"formulation",    "epsilon",      
                                               "shaving",        "bisector",      "max_time",
                                               "max_boxes",      "hc4_equations", "shaving_equations",
                                               "redundant_equations", "hc4_ratio", "fixpoint_ratio",
-                                              "newton_iterations", "r2_tension_equations"};
+                                              "newton_iterations", "r2_tension_equations", "tension_filter"};
 const std::vector<std::string> kFormulations = {"R1", "R2", "R3"};
 const std::vector<std::string> kBisectors = {"largest_first", "smear"};
 
@@ -141,6 +141,12 @@ void read_solver(const YamlField& solver, Config& c) {
         if (rows == std::vector<std::string>{"10a", "10b", "10c"}) c.spec.r2_tensions = model::R2Tensions::Forces;
         else if (rows == std::vector<std::string>{"10a", "10d", "10e"}) c.spec.r2_tensions = model::R2Tensions::Paper;
         else f->fail("R2 solves the tensions from [10a, 10b, 10c] (the forces) or [10a, 10d, 10e] (the paper's)");
+    }
+    if (auto f = solver.optional("tension_filter")) {
+        const std::string s = f->string();
+        if (s == "equilibrium") c.spec.pose_filter = model::PoseFilter::Equilibrium;
+        else if (s == "tensions") c.spec.pose_filter = model::PoseFilter::Tensions;
+        else f->fail("unknown tension filter '" + s + "'; valid: equilibrium, tensions");
     }
     auto ratio = [](const YamlField& f) {
         const double r = f.positive_number();

@@ -297,6 +297,12 @@ TEST_CASE("R2 and R3 load, with their own equation names", "[io][config]") {
             paper[18] = "  hc4_equations: [5a, 6b, 11b]";
             CHECK(cdpr::model::DgpProblem(load_config(dir.write("r2p.yaml", joined(paper))).spec).system().hc4_equations ==
                   std::vector<int>{0, 4, 6});
+            paper.push_back("  tension_filter: tensions");
+            CHECK(load_config(dir.write("r2p.yaml", joined(paper))).spec.pose_filter == cdpr::model::PoseFilter::Tensions);
+            paper.back() = "  tension_filter: forces";
+            CHECK(error_of(dir, joined(paper)).find("bad.yaml:21: solver.tension_filter: unknown tension filter 'forces'") !=
+                  std::string::npos);
+            paper.pop_back();
             paper.back() = "  r2_tension_equations: [10a, 10b, 10f]";
             CHECK(error_of(dir, joined(paper)).find("bad.yaml:20: solver.r2_tension_equations: R2 solves the tensions from") !=
                   std::string::npos);

@@ -11,7 +11,8 @@
 // Step 2 costs about 40 % more per box and prunes what the minors of R2 and R3 cannot (README
 // "Formulations"): on Example 2, R3 494,119 -> 44,607 boxes, and R2, which with step 1 alone does
 // not finish (its cleared equations vanish on whole curves where the tension system is
-// singular), 57,659; on Example 1 it saves few boxes (R3 356,895 -> 330,903) and costs 0.7 s.
+// singular), 54,615; on Example 1 it saves few boxes (R3 356,895 -> 330,903) and costs 0.5-0.7 s.
+// solver.tension_filter chooses (PoseFilter).
 #include <array>
 #include <memory>
 
