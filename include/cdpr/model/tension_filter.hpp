@@ -17,8 +17,8 @@ bool contract_tensions(const CanonicalRobot& robot, interval::Box& box);
 
 // Pose layout (R2, R3: x1..z3 at 0..8, no tension unknowns): narrows `tensions` (N, in: the
 // range searched, [0, tension_max] by default) to those some pose of the box can balance, by the
-// same sweep. False when none can: every tension is then certainly below or above its range
-// for every pose of the box. Where mid(A) is singular nothing is narrowed and the box is kept.
+// same sweep. False when none can: for every pose of the box some tension would have to lie below
+// or above its range. Where mid(A) is singular nothing is narrowed and the box is kept.
 bool enclose_tensions(const CanonicalRobot& robot, const interval::Box& pose, std::array<interval::Interval, 3>& tensions);
 
 }  // namespace cdpr::model
