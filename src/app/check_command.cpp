@@ -41,13 +41,14 @@ std::string describe(const io::Config& c, const model::DgpProblem& problem) {
                   "%s of lengths %g, %g, %g m, load %g N, tensions up to %g N; %s, epsilon %g, "
                   "bisector %s, shaving %s; limits: %s",
                   cables.c_str(), in.lengths[0], in.lengths[1], in.lengths[2], in.robot.load.norm(), problem.tension_max(),
-                  c.formulation.c_str(), c.options.epsilon, solve::to_string(c.options.bisector),
+                  model::to_string(c.spec.formulation), c.options.epsilon, solve::to_string(c.options.bisector),
                   c.options.shaving ? "on" : "off", limits.empty() ? "none" : limits.c_str());
     return buf;
 }
 
 int run_check(const CliArgs& args) {
-    const io::Config config = io::load_config(args.config);
+    io::Config config = io::load_config(args.config);
+    if (args.formulation) config.spec.formulation = *args.formulation;
     const std::vector<model::DgpProblem> problems = make_problems(config);
     std::cout << args.config.string() << ": ok\n" << describe(config, problems[0]) << '\n';
     return kComplete;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "cdpr/model/formulation.hpp"
+
 namespace cdpr::app {
 
 class UsageError : public std::runtime_error {
@@ -24,6 +26,7 @@ struct CliArgs {
     std::optional<std::uint64_t> bisections_per_job;  // overrides parallel.bisections_per_job
     std::optional<std::filesystem::path> resume;      // solve: go on from this checkpoint
     bool trace = false;                               // solve: write trace.csv (sets parallel.trace)
+    std::optional<model::Formulation> formulation;    // overrides solver.formulation
 };
 
 // Throws UsageError on a bad command line.

@@ -94,6 +94,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     std::string error;
     try {
         loaded.emplace(io::load_config(args.config));
+        if (args.formulation) loaded->spec.formulation = *args.formulation;
         problems = make_problems(*loaded);
         shown_dir = args.out ? *args.out : fs::path("results") / (loaded->name.empty() ? "run" : loaded->name);
         checkpoint_path = checkpoint_file(*loaded, shown_dir);
@@ -180,11 +181,11 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     progress.finish();
     save(result.states());
 
-    // Per instance: the solutions in the input frame, and the counts.
+    // Per instance: the solutions as R1 solutions (R2, R3: lifted) in the input frame, and the counts.
     std::vector<std::vector<model::ReportedSolution>> solutions(problems.size());
     for (std::size_t k = 0; k < problems.size(); ++k) {
         const solve::DriveResult& r = result.instances[k];
-        for (const solve::Solution& s : r.solutions)
+        for (const solve::Solution& s : problems[k].lift(r.solutions, config.options))
             if (std::optional<model::ReportedSolution> rep = problems[k].report(s)) solutions[k].push_back(*rep);
         io::sort_by_point(solutions[k]);
         io::InstanceSummary i;
@@ -202,8 +203,8 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     summary.status = status_name(result.stopped_by);
     summary.stats = result.stats();
     summary.solve_s = result.solve_s;
-    summary.names = first.system().names;
-    summary.searched_canonical = first.canonical_domain();
+    summary.names.assign(model::kUnknownNames.begin(), model::kUnknownNames.end());
+    summary.searched_canonical = first.searched_domain();
     summary.requested = first.requested_domain();
     summary.config = config.as_read;
     summary.pending_boxes = result.pending();
@@ -220,11 +221,11 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
         out->write("solutions.csv", [&](std::ostream& o) { io::write_batch_solutions_csv(o, solutions, config.lengths); });
         out->write("instances.csv", [&](std::ostream& o) { io::write_instances_csv(o, summary.instances); });
         if (!result.complete())
-            out->write("pending.csv", [&](std::ostream& o) { io::write_batch_pending_csv(o, summary.names, pending); });
+            out->write("pending.csv", [&](std::ostream& o) { io::write_batch_pending_csv(o, first.system().names, pending); });
     } else {
         out->write("solutions.csv", [&](std::ostream& o) { io::write_solutions_csv(o, solutions[0]); });
         if (!result.complete())
-            out->write("pending.csv", [&](std::ostream& o) { io::write_pending_csv(o, summary.names, pending[0]); });
+            out->write("pending.csv", [&](std::ostream& o) { io::write_pending_csv(o, first.system().names, pending[0]); });
     }
     if (parallel_options.trace && world.size() > 1)
         out->write("trace.csv", [&](std::ostream& o) { io::write_trace_csv(o, distributed.trace); });

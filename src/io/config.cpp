@@ -30,7 +30,7 @@ const std::vector<std::string> kSolverKeys = {"formulation",    "epsilon",      
                                               "shaving",        "bisector",      "max_time",
                                               "max_boxes",      "hc4_equations", "shaving_equations",
                                               "redundant_equations", "hc4_ratio", "fixpoint_ratio",
-                                              "newton_iterations"};
+                                              "newton_iterations", "r2_tension_equations", "tension_filter"};
 const std::vector<std::string> kFormulations = {"R1", "R2", "R3"};
 const std::vector<std::string> kBisectors = {"largest_first", "smear"};
 
@@ -162,14 +162,11 @@ void read_solver(const YamlField& solver, Config& c) {
     solver.expect_map(kSolverKeys);
     if (auto f = solver.optional("formulation")) {
         const std::string s = f->string();
-        if (s == "R2" || s == "R3")
-            f->fail("formulation " + s + " is not implemented yet; only R1 is available for now");
-        if (s != "R1") {
+        if (!model::parse_formulation(s, c.spec.formulation)) {
             const std::string near = detail::nearest(s, kFormulations);
             f->fail("unknown formulation '" + s + "'" + (near.empty() ? "" : " (did you mean " + near + "?)") +
                     "; valid: " + detail::join(kFormulations));
         }
-        c.formulation = s;
     }
     if (auto f = solver.optional("epsilon")) c.options.epsilon = f->positive_number();
     if (auto f = solver.optional("shaving_delta")) c.options.shaving_delta = f->positive_number();
@@ -186,6 +183,19 @@ void read_solver(const YamlField& solver, Config& c) {
     if (auto f = solver.optional("shaving_equations"))
         c.spec.shaving_equations = f->strings("a list of equation names");
     if (auto f = solver.optional("redundant_equations")) c.spec.redundant_equations = f->boolean();
+    if (auto f = solver.optional("r2_tension_equations")) {
+        std::vector<std::string> rows = f->strings("a list of equation names");
+        std::sort(rows.begin(), rows.end());
+        if (rows == std::vector<std::string>{"10a", "10b", "10c"}) c.spec.r2_tensions = model::R2Tensions::Forces;
+        else if (rows == std::vector<std::string>{"10a", "10d", "10e"}) c.spec.r2_tensions = model::R2Tensions::Paper;
+        else f->fail("R2 solves the tensions from [10a, 10b, 10c] (the forces) or [10a, 10d, 10e] (the paper's)");
+    }
+    if (auto f = solver.optional("tension_filter")) {
+        const std::string s = f->string();
+        if (s == "equilibrium") c.spec.pose_filter = model::PoseFilter::Equilibrium;
+        else if (s == "tensions") c.spec.pose_filter = model::PoseFilter::Tensions;
+        else f->fail("unknown tension filter '" + s + "'; valid: equilibrium, tensions");
+    }
     auto ratio = [](const YamlField& f) {
         const double r = f.positive_number();
         if (!(r < 1.0)) f.fail("must be a number in (0, 1), got " + std::to_string(r));
@@ -293,7 +303,7 @@ nlohmann::json problem_identity(const Config& config) {
         id["solver"].erase("max_time");
         id["solver"].erase("max_boxes");
     }
-    id["solver"]["formulation"] = config.formulation;  // the one solved, whatever chose it
+    id["solver"]["formulation"] = model::to_string(config.spec.formulation);  // the one solved, whatever chose it
     return id;
 }
 

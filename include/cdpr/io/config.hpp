@@ -31,11 +31,10 @@ struct CheckpointOptions {
 struct Config {
     std::string name;                 // the file's stem: results go to results/<name>/
     std::filesystem::path path;       // as given
-    model::ProblemSpec spec;          // its instance's lengths: the first of `lengths`
+    model::ProblemSpec spec;          // spec.formulation: solver.formulation; lengths: the first of `lengths`
     // The cable lengths of each instance: one (cables.lengths) or a batch (cables.batch).
     std::vector<std::array<double, 3>> lengths;
     bool batch = false;
-    std::string formulation = "R1";
     solve::SearchOptions options;
     solve::Limits limits;
     parallel::MasterOptions parallel;  // used when run with more than one MPI rank
