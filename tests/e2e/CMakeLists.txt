@@ -50,6 +50,9 @@ else()
   add_test(NAME "e2e mpi: example2 R3 K=3 same as serial"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_mpi_determinism.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${_ex2}
                    --certified 5 --formulation R3 3:100 3:1000)
+  add_test(NAME "e2e mpi: random robot (9 equilibria) same as serial"
+           COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_mpi_determinism.py $<TARGET_FILE:cdpr-dgp> ${_launcher}
+                   ${_e2e}/data/random_robot.yaml --certified 9 2:10000 3:1000)
   add_test(NAME "e2e mpi: bad input"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_mpi_bad_input.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${PROJECT_SOURCE_DIR})
   add_test(NAME "e2e mpi: summary parallel section"
