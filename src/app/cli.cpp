@@ -17,8 +17,9 @@ Usage:
 
 Commands:
   solve CONFIG.yaml   Solve the problem the config describes. Prints the solutions as a table
-                      and writes DIR/solutions.csv and DIR/summary.json (and DIR/pending.csv when
-                      a limit stopped the search). The folder is written in full or not at all;
+                      and writes DIR/solutions.csv and DIR/summary.json (a batch of instances,
+                      cables.batch: also DIR/instances.csv; DIR/pending.csv when a limit or a
+                      signal stopped the search). The folder is written in full or not at all;
                       an earlier run's folder is replaced. Saves its state to a checkpoint
                       file (DIR.checkpoint, or checkpoint.file) every checkpoint.interval
                       seconds (default 60) and at the end.
