@@ -14,7 +14,6 @@ DriveResult SerialDriver::run(DriveState start, const DriveControl& control, std
     std::vector<DriveState> starts(systems_.size());
     starts[0] = std::move(start);
     BatchResult r = run_batch(std::move(starts), control, bisections_per_chunk);
-    r.instances[0].solve_s = r.solve_s;
     return std::move(r.instances[0]);
 }
 
