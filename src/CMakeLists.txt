@@ -1,6 +1,7 @@
 # The library holds every layer but the command line; the app links it.
 add_library(cdpr_core
   expr/derivative.cpp
+  expr/slope.cpp
   expr/graph.cpp
   expr/tape.cpp
   model/canonical_frame.cpp

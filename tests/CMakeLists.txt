@@ -13,7 +13,7 @@ function(cdpr_unit_tests layer)
 endfunction()
 
 cdpr_unit_tests(interval interval/test_interval.cpp interval/test_projections.cpp interval/test_itf1788.cpp)
-cdpr_unit_tests(expr expr/test_tape.cpp)
+cdpr_unit_tests(expr expr/test_tape.cpp expr/test_slope.cpp)
 
 # Benchmarks: plain executables, not CTest tests.
 add_subdirectory(bench)

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "cdpr/expr/derivative.hpp"
+#include "cdpr/expr/slope.hpp"
 #include "cdpr/interval/projections.hpp"
 
 namespace cdpr::expr {
@@ -20,30 +21,48 @@ Tape::Tape(const Graph& graph, const std::vector<Expr>& equations, int num_vars)
     Graph g = graph;
     const int n = num_vars, m = static_cast<int>(equations.size());
     std::vector<int> jac_ids(static_cast<std::size_t>(m) * n, kZeroDerivative);
+    // Keep only the nodes some root needs, renumbered in their (topological) order.
+    std::vector<char> used;
+    auto mark = [&](std::vector<int> stack) {
+        used.assign(g.size(), 0);
+        while (!stack.empty()) {
+            const int id = stack.back();
+            stack.pop_back();
+            if (used[id]) continue;
+            used[id] = 1;
+            const Node& nd = g.node(id);
+            if (nd.a >= 0) stack.push_back(nd.a);
+            if (nd.b >= 0) stack.push_back(nd.b);
+        }
+    };
+    std::vector<int> roots;
+    for (const Expr& e : equations) roots.push_back(e.id());
+    mark(roots);
+    for (int id = 0; id < g.size(); ++id)
+        if (used[id] && g.node(id).op == Op::Var && g.node(id).var >= num_vars)
+            throw std::invalid_argument("tape: variable index out of range");
     for (int j = 0; j < n; ++j) {
         std::vector<int> memo(graph.size(), kNotDifferentiated);
         for (int e = 0; e < m; ++e) jac_ids[e * n + j] = derivative(g, equations[e].id(), j, memo);
     }
-    // Keep only the nodes some root needs, renumbered in their (topological) order.
-    std::vector<char> used(g.size(), 0);
-    std::vector<int> stack;
-    for (const Expr& e : equations) stack.push_back(e.id());
-    for (const int id : jac_ids)
-        if (id >= 0) stack.push_back(id);
-    while (!stack.empty()) {
-        const int id = stack.back();
-        stack.pop_back();
-        if (used[id]) continue;
-        used[id] = 1;
-        const Node& nd = g.node(id);
-        if (nd.a >= 0) stack.push_back(nd.a);
-        if (nd.b >= 0) stack.push_back(nd.b);
+    // Slopes (slope.hpp), with the centre as variables n .. 2n - 1, and each equation at the centre.
+    std::vector<int> slope_ids(static_cast<std::size_t>(m) * n, kZeroDerivative), centre_ids(m);
+    std::vector<int> centre_memo(graph.size(), kNotDifferentiated);
+    for (int e = 0; e < m; ++e) centre_ids[e] = centre(g, equations[e].id(), n, centre_memo);
+    for (int j = 0; j < n; ++j) {
+        std::vector<int> memo(graph.size(), kNotDifferentiated);
+        for (int e = 0; e < m; ++e) slope_ids[e * n + j] = slope(g, equations[e].id(), j, n, memo, centre_memo);
     }
+    for (const int id : jac_ids)
+        if (id >= 0) roots.push_back(id);
+    for (const int id : slope_ids)
+        if (id >= 0) roots.push_back(id);
+    roots.insert(roots.end(), centre_ids.begin(), centre_ids.end());
+    mark(roots);
     std::vector<int> slot(g.size(), -1);
     for (int id = 0; id < g.size(); ++id) {
         if (!used[id]) continue;
         const Node& nd = g.node(id);
-        if (nd.op == Op::Var && nd.var >= num_vars) throw std::invalid_argument("tape: variable index out of range");
         slot[id] = num_nodes();
         op_.push_back(nd.op);
         a_.push_back(nd.op == Op::Var ? nd.var : (nd.a >= 0 ? slot[nd.a] : -1));
@@ -69,6 +88,8 @@ Tape::Tape(const Graph& graph, const std::vector<Expr>& equations, int num_vars)
     }
     for (const Expr& e : equations) roots_.push_back(slot[e.id()]);
     for (const int id : jac_ids) jac_roots_.push_back(id >= 0 ? slot[id] : -1);
+    for (const int id : slope_ids) slope_roots_.push_back(id >= 0 ? slot[id] : -1);
+    for (const int id : centre_ids) centre_roots_.push_back(slot[id]);
 
     // Cones: the nodes a set of roots needs, ascending (children have smaller slots).
     std::vector<char> in_cone(num_nodes(), 0);
@@ -106,6 +127,15 @@ Tape::Tape(const Graph& graph, const std::vector<Expr>& equations, int num_vars)
         close_cone(jac_union_);
         jac_union_begin_.push_back(static_cast<int>(jac_union_.size()));
     }
+    slope_union_begin_.push_back(0);
+    std::fill(in_cone.begin(), in_cone.end(), 0);
+    for (int e = 0; e < m; ++e) {
+        in_cone[centre_roots_[e]] = 1;
+        for (int j = 0; j < n; ++j)
+            if (slope_roots_[e * n + j] >= 0) in_cone[slope_roots_[e * n + j]] = 1;
+        close_cone(slope_union_);
+        slope_union_begin_.push_back(static_cast<int>(slope_union_.size()));
+    }
 }
 
 void Tape::prepare(Workspace& w) const {
@@ -134,6 +164,14 @@ inline bool divisor_ok(double) { return true; }
 inline bool divisor_ok(const Interval& d) { return !d.contains_zero(); }
 inline bool root_ok(double x) { return x >= 0.0; }
 inline bool root_ok(const Interval& x) { return x.hi() >= 0.0; }
+
+// The input of a slope pass: the box for variables 0 .. n - 1, the centre for n .. 2n - 1.
+struct BoxAndCentre {
+    const Box& box;
+    const double* centre;
+    int n;
+    Interval operator[](int i) const { return i < n ? box[i] : Interval(centre[i - n]); }
+};
 }  // namespace
 
 // Evaluates the cone of equation e into v. Unbounded: a division by an interval holding 0 (the
@@ -301,6 +339,29 @@ bool Tape::jacobian(const Box& box, Interval* f, Interval* J, Workspace& w, int 
             const int r = jac_roots_[e * n + j];
             J[e * n + j] = r >= 0 ? v[r] : Interval(0.0);
             ok = ok && bounded(J[e * n + j]);
+        }
+    }
+    return ok;
+}
+
+// One forward pass over the equations at the centre and their slopes.
+bool Tape::slopes(const Box& box, const double* centre, Interval* f_centre, Interval* S, Workspace& w, int rows) const {
+    const int n = num_vars_, m = rows < 0 ? num_equations() : rows;
+    if (m == 0) return true;
+    const Interval* v = w.v.data();
+    if (forward(slope_union_.data() + slope_union_begin_[m - 1], slope_union_.data() + slope_union_begin_[m],
+                BoxAndCentre{box, centre, n}, w.v.data()) != Forward::Ok) {
+        std::fill(f_centre, f_centre + m, Interval::entire());
+        return false;
+    }
+    bool ok = true;
+    for (int e = 0; e < m; ++e) {
+        f_centre[e] = v[centre_roots_[e]];
+        ok = ok && bounded(f_centre[e]);
+        for (int j = 0; j < n; ++j) {
+            const int r = slope_roots_[e * n + j];
+            S[e * n + j] = r >= 0 ? v[r] : Interval(0.0);
+            ok = ok && bounded(S[e * n + j]);
         }
     }
     return ok;

@@ -62,22 +62,26 @@ Krawczyk::Krawczyk(const expr::Tape& tape, bool hansen_sengupta)
     if (tape.num_equations() < n_) throw std::invalid_argument("Krawczyk needs a square system");
 }
 
-bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded) {
+bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded, Enclosure enclosure) {
     const int n = n_;
     excluded = false;
-    jacobian_valid_ = tape_->jacobian(box, fX_.data(), J_.data(), w, n);
-    if (!jacobian_valid_) return false;
+    box.midpoint(m_);
+    // Where a slope is unbounded (a divisor or root near 0 at the centre, too), the derivative may not be.
+    if (enclosure == Enclosure::Slopes && tape_->slopes(box, m_.data(), fm_.data(), J_.data(), w, n)) {
+        jacobian_valid_ = true;
+    } else {
+        jacobian_valid_ = tape_->jacobian(box, fX_.data(), J_.data(), w, n);
+        if (!jacobian_valid_) return false;
+        Box mbox(n);
+        for (int i = 0; i < n; ++i) mbox[i] = Interval(m_[i]);
+        tape_->eval(mbox, fm_.data(), w, n);
+    }
 
     // C = mid(J)^-1 in double: any matrix is a valid preconditioner, so no rounding concern.
     Square mid, C;
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) mid[i][j] = J_[i * n + j].mid();
     if (!invert(mid, C, n)) return false;
-
-    box.midpoint(m_);
-    Box mbox(n);
-    for (int i = 0; i < n; ++i) mbox[i] = Interval(m_[i]);
-    tape_->eval(mbox, fm_.data(), w, n);
 
     // X - m lies in [-r_j, r_j] with r_j = mag(X_j - m_j) (m is the midpoint, so this loses
     // nothing but rounding), and then A (X - m) ⊂ ±|A| r for any interval matrix A: the sums below
@@ -87,7 +91,7 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
     for (int j = 0; j < n; ++j)
         r[j] = interval::up(std::max(m_[j] - box[j].lo(), box[j].hi() - m_[j]));
 
-    // Mean-value form: 0 must lie in f(m) + J(X)(X - m) ⊂ f(m) ± |J(X)| r for every equation.
+    // Mean-value (or slope) form: 0 must lie in f(m) + J(X - m) ⊂ f(m) ± |J| r for every equation.
     for (int e = 0; e < n; ++e) {
         double s = 0.0;
         for (int j = 0; j < n; ++j) s += J_[e * n + j].mag() * r[j];
@@ -185,7 +189,7 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
 
 Krawczyk::Outcome Krawczyk::step(Box& box, expr::Workspace& w) {
     bool excluded = false;
-    if (!krawczyk_image(box, w, excluded)) return Outcome::Unknown;
+    if (!krawczyk_image(box, w, excluded, Enclosure::Slopes)) return Outcome::Unknown;
     if (excluded) return Outcome::NoSolution;
     bool inside = true;
     for (int i = 0; i < n_; ++i) {
@@ -194,12 +198,19 @@ Krawczyk::Outcome Krawczyk::step(Box& box, expr::Workspace& w) {
         if (hansen_sengupta_) box[i] = interval::intersect(box[i], H_[i]);
         if (box[i].is_empty()) return Outcome::NoSolution;
     }
-    return inside ? Outcome::Unique : Outcome::Unknown;
+    // The slope image inside the box proves a zero exists; uniqueness needs the derivative.
+    // The slopes are kept for the bisector (last_jacobian).
+    if (!inside) return Outcome::Unknown;
+    const auto slopes = J_;
+    const bool unique = proves_unique(box, w);
+    J_ = slopes;
+    jacobian_valid_ = true;
+    return unique ? Outcome::Unique : Outcome::Unknown;
 }
 
 bool Krawczyk::proves_unique(const Box& box, expr::Workspace& w) {
     bool excluded = false;
-    if (!krawczyk_image(box, w, excluded) || excluded) return false;
+    if (!krawczyk_image(box, w, excluded, Enclosure::Derivatives) || excluded) return false;
     for (int i = 0; i < n_; ++i)
         if (!box[i].interior_contains(K_[i])) return false;
     return true;

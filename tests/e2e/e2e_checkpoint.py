@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""End-to-end: checkpoints, resume and signals on Example 1 (about 2 s serially).
+"""End-to-end: checkpoints, resume and signals on configs/example1_batch.yaml (Example 1's robot
+with four cable-length instances, about 2.5 s serially; Example 1 alone is over too soon).
 
 - A reference run: serial, uninterrupted.
 - Killed runs: serial and under mpirun (3 ranks), SIGKILLed (the whole session) at seeded random
@@ -104,13 +105,16 @@ def main():
     def mpi(k):
         return [launcher, "-np", str(k)]
 
-    with open(os.path.join(source, "configs", "example1.yaml"), encoding="utf-8") as f:
+    with open(os.path.join(source, "configs", "example1_batch.yaml"), encoding="utf-8") as f:
         base = f.read()
+    lengths, other_lengths = "rho1: [7.4, 7.6, 2]", "rho1: [7.4, 7.7, 2]"
+    if lengths not in base:
+        finish([f"configs/example1_batch.yaml no longer holds {lengths!r}"])
     with tempfile.TemporaryDirectory(prefix="cdpr-e2e-checkpoint-") as cwd:
         with open(os.path.join(cwd, "ex1.yaml"), "w", encoding="utf-8") as f:
             f.write(base + "\ncheckpoint:\n  interval: 0.1\n")
         with open(os.path.join(cwd, "other.yaml"), "w", encoding="utf-8") as f:
-            f.write(base.replace("lengths: [7.5, 10.0, 9.5]", "lengths: [7.5, 10.0, 9.4]"))
+            f.write(base.replace(lengths, other_lengths))
 
         r = run_group(serial + ["solve", "ex1.yaml", "--out", "ref", "--quiet"], TIMEOUT_S, cwd=cwd)
         if r.returncode != 0:

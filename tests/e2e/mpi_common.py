@@ -93,12 +93,16 @@ def read_solutions(path):
 def compare_solutions(reference, candidate, tolerance=1e-9):
     """Problems (a list of strings, empty when none) of candidate rows against reference rows:
     the same number of rows in the same order, every coordinate within tolerance, the same
-    status, ids 1..n, and enclosures that intersect (both hold the same solution)."""
+    status, ids 1..n (per instance in a batch: the reference's instance and id), and enclosures
+    that intersect (both hold the same solution)."""
     problems = []
     if len(candidate) != len(reference):
         problems.append(f"{len(candidate)} rows, the serial run has {len(reference)}")
     for k, (r, c) in enumerate(zip(reference, candidate), 1):
-        if c["id"] != str(k):
+        if "instance" in r and (c.get("instance"), c["id"]) != (r["instance"], r["id"]):
+            problems.append(f"row {k} is instance {c.get('instance')} id {c['id']}, "
+                            f"serially instance {r['instance']} id {r['id']}")
+        elif "instance" not in r and c["id"] != str(k):
             problems.append(f"row {k} has id {c['id']}")
         if c["status"] != r["status"]:
             problems.append(f"row {k} is {c['status']}, serially {r['status']}")

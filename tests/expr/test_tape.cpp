@@ -38,8 +38,10 @@ TEST_CASE("the tape keeps only needed nodes and lists each equation's variables"
     CHECK(t.num_equations() == 2);
     CHECK(t.variables_of(0) == std::vector<int>{0, 1});
     // x, y, 1, 4, xy, xy-1, x², y², x²+y², x²+y²-4, and for the Jacobian 2, 2x, 2y (the
-    // derivatives of xy - 1 are y and x, already there; sqr(z) * 7 has no place at all).
-    CHECK(t.num_nodes() == 13);
+    // derivatives of xy - 1 are y and x, already there; sqr(z) * 7 has no place at all); for
+    // the slopes (slope.hpp) the centre cx, cy, both equations at the centre (cx cy, cx cy - 1,
+    // cx², cy², cx² + cy², cx² + cy² - 4) and x + cx, y + cy (the slopes of xy are y and cx).
+    CHECK(t.num_nodes() == 23);
 }
 
 TEST_CASE("Jacobians match finite differences at random points", "[expr]") {

@@ -48,6 +48,12 @@ public:
     bool jacobian(const interval::Box& box, interval::Interval* f, interval::Interval* J,
                   Workspace& w, int rows = -1) const;
 
+    // The first `rows` equations at the centre c (a point, here usually mid(box)) and their
+    // slope matrix S(box, c) (slope.hpp): f(x) - f(c) in S (x - c) for every x in the box.
+    // False when some entry is unbounded or undefined, in which case f_centre and S must not be used.
+    bool slopes(const interval::Box& box, const double* centre, interval::Interval* f_centre, interval::Interval* S,
+                Workspace& w, int rows = -1) const;
+
     // Indices of the variables equation e depends on, ascending.
     std::vector<int> variables_of(int e) const;
 
@@ -78,6 +84,11 @@ private:
     std::vector<int> jac_roots_;
     std::vector<int> jac_union_begin_;
     std::vector<int> jac_union_;
+    // The slope of f_e in x_j at slope_roots_[e * num_vars + j] (-1: identically 0), f_e at the
+    // centre at centre_roots_[e], and the prefix unions of their cones.
+    std::vector<int> slope_roots_, centre_roots_;
+    std::vector<int> slope_union_begin_;
+    std::vector<int> slope_union_;
 };
 
 }  // namespace cdpr::expr
