@@ -43,8 +43,13 @@ std::vector<std::string> equation_names(Formulation f, bool redundant, R2Tension
 }
 
 std::vector<std::string> default_hc4_equations(Formulation f, bool redundant, R2Tensions r2) {
-    std::vector<std::string> names = equation_names(f, redundant, r2);
-    if (f != Formulation::R1) names.erase(names.begin() + 6, names.begin() + 9);  // the three minors
+    // (5) first, then the tape's equations from (6) on, without Newton's rows 5a'-5c' (HC4
+    // revises (5) instead, see pose_terms.hpp) and, for R2 and R3, without the three minors.
+    const std::vector<std::string> all = equation_names(f, redundant, r2);
+    std::vector<std::string> names = {"5a", "5b", "5c"};
+    for (std::size_t i = 3; i < all.size(); ++i)
+        if (!(f != Formulation::R1 && i >= 6 && i < 9) && all[i] != "5a" && all[i] != "5b" && all[i] != "5c")
+            names.push_back(all[i]);
     return names;
 }
 

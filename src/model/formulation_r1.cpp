@@ -85,11 +85,13 @@ solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain,
     for (int i = 0; i < 12; ++i) y[i] = expr::variable(graph, i);
     auto lift = [&](double c) { return expr::constant(graph, c); };
     const auto f = r1_equations<Expr>(robot, y, lift);
-    std::vector<Expr> equations(f.begin(), f.end());
+    std::vector<Expr> extra;
     if (redundant) {
-        const auto extra = screw_equations<Expr>(robot, y, lift);
-        equations.insert(equations.end(), extra.begin(), extra.end());
+        const auto screws = screw_equations<Expr>(robot, y, lift);
+        extra.assign(screws.begin(), screws.end());
     }
+    const auto equations =
+        detail::tape_order(detail::platform_newton_rows(robot, y, lift), std::vector<Expr>(f.begin(), f.end()), extra);
     solve::System s;
     s.tape = expr::Tape(graph, equations, 12);
     s.names = {"x1", "y1", "z1", "x2", "y2", "z2", "x3", "y3", "z3", "tau1", "tau2", "tau3"};
@@ -98,9 +100,9 @@ solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain,
 }
 
 std::vector<std::string> r1_equation_names(bool redundant) {
-    std::vector<std::string> names = {"5a", "5b", "5c", "6a", "6b", "6c", "10a", "10b", "10c", "10d", "10e", "10f"};
-    if (redundant) names.insert(names.end(), {"axis23", "axis13", "axis12"});
-    return names;
+    return detail::tape_order_names({"5a", "5b", "5c", "6a", "6b", "6c", "10a", "10b", "10c", "10d", "10e", "10f"},
+                                    redundant ? std::vector<std::string>{"axis23", "axis13", "axis12"}
+                                              : std::vector<std::string>{});
 }
 
 std::array<double, 12> r1_residuals(const CanonicalRobot& robot, const double* y) {

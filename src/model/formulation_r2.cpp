@@ -21,10 +21,11 @@ std::array<T, 9> r2_all(const CanonicalRobot& r, const T* y, Lift lift, R2Tensio
 solve::System build_r2(const CanonicalRobot& robot, const interval::Box& domain, bool redundant, R2Tensions rows) {
     return detail::build_pose_system(domain, [&](const expr::Expr* y, auto lift) {
         const auto f = r2_all<expr::Expr>(robot, y, lift, rows);
-        std::vector<expr::Expr> equations(f.begin(), f.end());
+        std::vector<expr::Expr> extra;
         if (redundant)
-            for (int pole : {1, 2}) equations.push_back(detail::moment_minor<expr::Expr>(robot, y, lift, pole));
-        return equations;
+            for (int pole : {1, 2}) extra.push_back(detail::moment_minor<expr::Expr>(robot, y, lift, pole));
+        return detail::tape_order(detail::platform_newton_rows(robot, y, lift), std::vector<expr::Expr>(f.begin(), f.end()),
+                                  extra);
     });
 }
 
@@ -32,8 +33,7 @@ std::vector<std::string> r2_equation_names(bool redundant, R2Tensions rows) {
     std::vector<std::string> names = {"5a", "5b", "5c", "6a", "6b", "6c"};
     if (rows == R2Tensions::Forces) names.insert(names.end(), {"11d", "11e", "11f"});
     else names.insert(names.end(), {"11b", "11c", "11f"});
-    if (redundant) names.insert(names.end(), {"16", "17"});
-    return names;
+    return detail::tape_order_names(names, redundant ? std::vector<std::string>{"16", "17"} : std::vector<std::string>{});
 }
 
 std::array<double, 9> r2_residuals(const CanonicalRobot& robot, const double* pose, R2Tensions rows) {

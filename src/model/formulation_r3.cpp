@@ -2,6 +2,7 @@
 
 #include "minor_equations.hpp"
 #include "pose_system.hpp"
+#include "pose_terms.hpp"
 
 namespace cdpr::model {
 
@@ -19,19 +20,19 @@ std::array<T, 9> r3_equations(const CanonicalRobot& r, const T* y, Lift lift) {
 solve::System build_r3(const CanonicalRobot& robot, const interval::Box& domain, bool redundant) {
     return detail::build_pose_system(domain, [&](const expr::Expr* y, auto lift) {
         const auto f = r3_equations<expr::Expr>(robot, y, lift);
-        std::vector<expr::Expr> equations(f.begin(), f.end());
+        std::vector<expr::Expr> extra;
         if (redundant) {
-            const auto extra = detail::r2_paper_equations<expr::Expr>(robot, y, lift);
-            equations.insert(equations.end(), {extra[0], extra[1]});
+            const auto r2 = detail::r2_paper_equations<expr::Expr>(robot, y, lift);
+            extra = {r2[0], r2[1]};
         }
-        return equations;
+        return detail::tape_order(detail::platform_newton_rows(robot, y, lift), std::vector<expr::Expr>(f.begin(), f.end()),
+                                  extra);
     });
 }
 
 std::vector<std::string> r3_equation_names(bool redundant) {
-    std::vector<std::string> names = {"5a", "5b", "5c", "6a", "6b", "6c", "15", "16", "17"};
-    if (redundant) names.insert(names.end(), {"11b", "11c"});
-    return names;
+    return detail::tape_order_names({"5a", "5b", "5c", "6a", "6b", "6c", "15", "16", "17"},
+                                    redundant ? std::vector<std::string>{"11b", "11c"} : std::vector<std::string>{});
 }
 
 std::array<double, 9> r3_residuals(const CanonicalRobot& robot, const double* pose) {

@@ -267,9 +267,10 @@ TEST_CASE("contractor and parallel options load, and bad ones are located", "[io
     CHECK(c.parallel.bisections_per_job == 250);
     CHECK(c.parallel.boxes_per_worker == 4);
     const cdpr::model::DgpProblem p(c.spec);
-    CHECK(p.system().tape.num_equations() == 15);
-    CHECK(p.system().hc4_equations == std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 11, 14});
-    CHECK(p.system().shaving_equations == std::vector<int>{0, 4});
+    // The tape: Newton's rows 5a'-5c', 6a-6c, 10a-10f, then 5a-5c and the redundant axis23 axis13 axis12.
+    CHECK(p.system().tape.num_equations() == 18);
+    CHECK(p.system().hc4_equations == std::vector<int>{12, 13, 14, 3, 4, 5, 6, 7, 8, 11, 17});
+    CHECK(p.system().shaving_equations == std::vector<int>{12, 4});
 
     // An unknown equation name is found when the problem is built; its line comes from locate().
     lines[20] = "  redundant_equations: false";
@@ -305,8 +306,8 @@ TEST_CASE("R2 and R3 load, with their own equation names", "[io][config]") {
         CHECK(cdpr::model::to_string(c.spec.formulation) == std::string(f));
         const cdpr::model::DgpProblem p(c.spec);
         CHECK(p.system().num_vars() == 9);
-        CHECK(p.system().tape.num_equations() == 9);
-        CHECK(p.system().hc4_equations == std::vector<int>{0, 4, 6});
+        CHECK(p.system().tape.num_equations() == 12);  // 5a'-5c', 6a-6c, the three minors, 5a-5c
+        CHECK(p.system().hc4_equations == std::vector<int>{9, 4, 6});
         CHECK(p.searched_domain().size() == 12);  // the tensions searched are R1's
         CHECK(p.searched_domain()[10].hi() == 1.5);
         if (f == std::string("R2")) {  // the paper's tension rows: other names
@@ -317,7 +318,7 @@ TEST_CASE("R2 and R3 load, with their own equation names", "[io][config]") {
             CHECK_THROWS_AS(cdpr::model::DgpProblem(c2.spec), std::invalid_argument);  // 11d is not among them
             paper[18] = "  hc4_equations: [5a, 6b, 11b]";
             CHECK(cdpr::model::DgpProblem(load_config(dir.write("r2p.yaml", joined(paper))).spec).system().hc4_equations ==
-                  std::vector<int>{0, 4, 6});
+                  std::vector<int>{9, 4, 6});
             paper.push_back("  tension_filter: tensions");
             CHECK(load_config(dir.write("r2p.yaml", joined(paper))).spec.pose_filter == cdpr::model::PoseFilter::Tensions);
             paper.back() = "  tension_filter: forces";

@@ -115,10 +115,11 @@ TEST_CASE("R2 and R3 systems: 9 unknowns, named equations, redundant minors for 
         spec.redundant_equations = true;
         const model::DgpProblem p(spec);
         CHECK(p.system().num_vars() == 9);
-        CHECK(p.system().tape.num_equations() == 11);
-        CHECK(model::equation_names(f, true, spec.r2_tensions).size() == 11);
-        // Default HC4: (5), (6) and the redundant pair, not the three minors.
-        CHECK(p.system().hc4_equations == std::vector<int>{0, 1, 2, 3, 4, 5, 9, 10});
+        // 5a'-5c' (Newton's rows), 6a-6c, the three minors, 5a-5c, the redundant pair.
+        CHECK(p.system().tape.num_equations() == 14);
+        CHECK(model::equation_names(f, true, spec.r2_tensions).size() == 14);
+        // Default HC4: (5), (6) and the redundant pair, not the three minors nor Newton's rows.
+        CHECK(p.system().hc4_equations == std::vector<int>{9, 10, 11, 3, 4, 5, 12, 13});
         for (int i = 0; i < 9; ++i) CHECK(p.canonical_domain()[i].subset_of(p.searched_domain()[i]));
     }
 }
@@ -226,6 +227,33 @@ TEST_CASE("random robots with a known equilibrium: R1, R2 and R3 agree and find 
             const Solved s = solve_with(known->spec, f);
             REQUIRE(s.complete);
             check_same(p, r1.r1, s.r1, model::to_string(f));
+        }
+    }
+}
+
+TEST_CASE("Newton's rows 5a'-5c' are (5) minus the two cable equations, times -1/2, in every formulation", "[model][formulations]") {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-12.0, 12.0);
+    for (Formulation f : {Formulation::R1, Formulation::R2, Formulation::R3}) {
+        auto spec = test::paper_example(2);
+        spec.formulation = f;
+        const model::DgpProblem p(spec);
+        const auto& tape = p.system().tape;
+        const auto names = model::equation_names(f, false, spec.r2_tensions);
+        REQUIRE(names[0] == "5a'");
+        REQUIRE(names[9 + (f == Formulation::R1 ? 3 : 0)] == "5a");
+        expr::Workspace w;
+        tape.prepare(w);
+        for (int trial = 0; trial < 200; ++trial) {
+            std::vector<double> y(12);
+            for (double& v : y) v = u(rng);
+            const auto r1 = model::r1_residuals(p.canonical(), y.data());  // (5a-c), (6a-c), (10)
+            const double combined[3] = {-0.5 * (r1[0] - r1[3] - r1[4]), -0.5 * (r1[1] - r1[3] - r1[5]),
+                                        -0.5 * (r1[2] - r1[4] - r1[5])};
+            for (int e = 0; e < 3; ++e) {
+                INFO(model::to_string(f) << " " << names[e] << " trial " << trial);
+                CHECK(tape.eval(e, y.data(), w) == Approx(combined[e]).margin(1e-9));
+            }
         }
     }
 }
