@@ -140,7 +140,9 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
             const double B = row_sum[i] * col_max[j];
             const double mid = (i == j ? 1.0 : 0.0) - P[j];
             const double rad = (A[j] + g * (1.0 + g) * B) * (1.0 + g) + 0x1p-52 * std::fabs(mid) + tiny;
-            M_[i * n + j] = Interval(interval::down(mid - rad), interval::up(mid + rad));
+            const Interval Mij(interval::down(mid - rad), interval::up(mid + rad));
+            M_mag_[i * n + j] = Mij.mag();
+            if (i == j) one_minus_M_diag_[i] = Interval(1.0) - Mij;
         }
     }
     for (int i = 0; i < n; ++i) {
@@ -156,15 +158,19 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
         Cf_[i] = Interval(interval::down(cf - rad), interval::up(cf + rad));
         // K_i = m_i - (C f(m))_i + sum_j M_ij (X_j - m_j) ⊂ m_i - (C f(m))_i ± |M| r
         double spread = 0.0;
-        for (int j = 0; j < n; ++j) spread += M_[i * n + j].mag() * r[j];
+        for (int j = 0; j < n; ++j) spread += M_mag_[i * n + j] * r[j];
         spread = spread * (1.0 + g) + tiny;
         K_[i] = (Interval(m_[i]) - Cf_[i]) + Interval(-spread, spread);
     }
     if (!hansen_sengupta_) return true;
     // Hansen-Sengupta sweep on C J (x - m) = -C f(m), with C J = I - M, started from
     // y = (X ∩ K) - m: y_i <- y_i ∩ (-Cf_i + sum_{j != i} M_ij y_j) / (1 - M_ii). Every zero's
-    // y solves the preconditioned linear enclosure, so none is lost.
+    // y solves the preconditioned linear enclosure, so none is lost. M_ij y_j ⊂ ±|M_ij| |y_j|:
+    // M's midpoint is I - C mid(J) ~ 1e-15, so M_ij is all but symmetric about 0 and this loses
+    // nothing measurable, at a tenth of the cost of n^2 interval products. The sum of
+    // non-negative products is bounded by the factor (1 + g) plus `tiny`, as above.
     Interval y[kMaxDim];
+    double y_mag[kMaxDim];
     for (int j = 0; j < n; ++j) {
         y[j] = interval::intersect(box[j], K_[j]);
         if (y[j].is_empty()) {
@@ -172,16 +178,20 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
             return true;
         }
         y[j] = y[j] - Interval(m_[j]);
+        y_mag[j] = y[j].mag();
     }
     for (int i = 0; i < n; ++i) {
-        Interval s = -Cf_[i];
+        double spread = 0.0;
         for (int j = 0; j < n; ++j)
-            if (j != i) s += M_[i * n + j] * y[j];
-        y[i] = interval::intersect_quotient(y[i], s, Interval(1.0) - M_[i * n + i]);
+            if (j != i) spread += M_mag_[i * n + j] * y_mag[j];
+        spread = spread * (1.0 + g) + tiny;
+        const Interval s = -Cf_[i] + Interval(-spread, spread);
+        y[i] = interval::intersect_quotient(y[i], s, one_minus_M_diag_[i]);
         if (y[i].is_empty()) {
             excluded = true;
             return true;
         }
+        y_mag[i] = y[i].mag();
         H_[i] = y[i] + Interval(m_[i]);
     }
     return true;

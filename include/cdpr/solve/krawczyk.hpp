@@ -44,8 +44,10 @@ private:
 
     const expr::Tape* tape_;
     int n_;
-    std::array<interval::Interval, interval::kMaxDim * interval::kMaxDim> J_{}, M_{};
-    std::array<interval::Interval, interval::kMaxDim> fX_{}, fm_{}, K_{}, Cf_{}, H_{};
+    std::array<interval::Interval, interval::kMaxDim * interval::kMaxDim> J_{};
+    // M = I - C J(X): its entries' magnitudes, and 1 - M_ii (Hansen-Sengupta's divisors).
+    std::array<double, interval::kMaxDim * interval::kMaxDim> M_mag_{};
+    std::array<interval::Interval, interval::kMaxDim> fX_{}, fm_{}, K_{}, Cf_{}, H_{}, one_minus_M_diag_{};
     bool hansen_sengupta_ = true;
     std::array<double, interval::kMaxDim> m_{};
     bool jacobian_valid_ = false;
