@@ -26,17 +26,17 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.9 REQUIRED)
 
-# Provenance recorded in summary.json.
+# Provenance recorded in summary.json: the build's settings at configure time, the git commit at
+# every build (cmake/git_commit.cmake; a header rewritten only when the commit changes).
 find_package(Git QUIET)
-set(CDPR_GIT_COMMIT "unknown")
-if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
-                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE CDPR_GIT_COMMIT
-                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _cdpr_bt)
 set(CDPR_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_cdpr_bt}}")
 configure_file(src/app/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/cdpr/build_info.hpp @ONLY)
+add_custom_target(cdpr_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DGIT_EXECUTABLE=${GIT_EXECUTABLE}
+          -DOUT=${CMAKE_BINARY_DIR}/generated/cdpr/git_commit.hpp -P ${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/cdpr/git_commit.hpp
+  COMMENT "Recording the git commit")
 
 add_subdirectory(src)
 if(CDPR_BUILD_TESTS)

@@ -28,6 +28,7 @@ add_library(cdpr_core
   solve/solution_set.cpp
 )
 target_include_directories(cdpr_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated)
+add_dependencies(cdpr_core cdpr_git_commit)  # generated/cdpr/git_commit.hpp, for io/provenance.cpp
 target_link_libraries(cdpr_core PUBLIC Eigen3::Eigen)
 
 # io layer: config loading and result writers (the only place YAML and JSON appear).

@@ -5,6 +5,7 @@
 #include <ctime>
 
 #include "cdpr/build_info.hpp"
+#include "cdpr/git_commit.hpp"
 
 namespace cdpr::io {
 
