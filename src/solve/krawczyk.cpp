@@ -167,8 +167,9 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
     // y = (X ∩ K) - m: y_i <- y_i ∩ (-Cf_i + sum_{j != i} M_ij y_j) / (1 - M_ii). Every zero's
     // y solves the preconditioned linear enclosure, so none is lost. M_ij y_j ⊂ ±|M_ij| |y_j|:
     // M's midpoint is I - C mid(J) ~ 1e-15, so M_ij is all but symmetric about 0 and this loses
-    // nothing measurable, at a tenth of the cost of n^2 interval products. The sum of
-    // non-negative products is bounded by the factor (1 + g) plus `tiny`, as above.
+    // nothing measurable (Example 1: the same 64,761 boxes) for n^2 products of doubles instead
+    // of interval products (2-3 % of the whole search). The sum of non-negative products is
+    // bounded by the factor (1 + g) plus `tiny`, as above.
     Interval y[kMaxDim];
     double y_mag[kMaxDim];
     for (int j = 0; j < n; ++j) {
