@@ -2,21 +2,15 @@
 
 #include <stdexcept>
 
+#include "zero_terms.hpp"
+
 namespace cdpr::expr {
 
-namespace {
-int add(Graph& g, int a, int b) {
-    if (a == kZeroDerivative) return b;
-    if (b == kZeroDerivative) return a;
-    return g.binary(Op::Add, a, b);
-}
-int sub(Graph& g, int a, int b) {
-    if (b == kZeroDerivative) return a;
-    if (a == kZeroDerivative) return g.unary(Op::Neg, b);
-    return g.binary(Op::Sub, a, b);
-}
-int mul(Graph& g, int a, int da) { return da == kZeroDerivative ? kZeroDerivative : g.binary(Op::Mul, a, da); }
-}  // namespace
+using detail::add;
+using detail::div;
+using detail::mul;
+using detail::neg;
+using detail::sub;
 
 // The usual rules; each derivative is an expression of the node's own operands, so its natural
 // interval extension encloses the derivative over any box where the node is defined.
@@ -34,9 +28,7 @@ int derivative(Graph& g, int node, int var, std::vector<int>& memo) {
             break;
         case Op::Div: {  // a' / b - (a / b) b' / b
             const int da = derivative(g, n.a, var, memo), db = derivative(g, n.b, var, memo);
-            const int t = db == kZeroDerivative ? kZeroDerivative : g.binary(Op::Mul, node, db);
-            const int num = sub(g, da, t);
-            d = num == kZeroDerivative ? kZeroDerivative : g.binary(Op::Div, num, n.b);
+            d = div(g, sub(g, da, mul(g, node, db)), n.b);
             break;
         }
         case Op::Sqr: d = mul(g, g.binary(Op::Mul, g.constant(2.0), n.a), derivative(g, n.a, var, memo)); break;
@@ -46,11 +38,7 @@ int derivative(Graph& g, int node, int var, std::vector<int>& memo) {
                                       : g.binary(Op::Div, da, g.binary(Op::Mul, g.constant(2.0), node));
             break;
         }
-        case Op::Neg: {
-            const int da = derivative(g, n.a, var, memo);
-            d = da == kZeroDerivative ? kZeroDerivative : g.unary(Op::Neg, da);
-            break;
-        }
+        case Op::Neg: d = neg(g, derivative(g, n.a, var, memo)); break;
         default: throw std::invalid_argument("derivative: operation made by the tape, not the graph");
     }
     memo[node] = d;

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "zero_terms.hpp"
+
 namespace cdpr::expr {
 
 namespace {
@@ -9,19 +11,13 @@ int& memo_at(std::vector<int>& memo, int node) {
     if (node >= static_cast<int>(memo.size())) memo.resize(node + 1, kNotDifferentiated);
     return memo[node];
 }
-int add(Graph& g, int a, int b) {
-    if (a == kZeroDerivative) return b;
-    if (b == kZeroDerivative) return a;
-    return g.binary(Op::Add, a, b);
-}
-int sub(Graph& g, int a, int b) {
-    if (b == kZeroDerivative) return a;
-    if (a == kZeroDerivative) return g.unary(Op::Neg, b);
-    return g.binary(Op::Sub, a, b);
-}
-int mul(Graph& g, int a, int s) { return s == kZeroDerivative ? kZeroDerivative : g.binary(Op::Mul, a, s); }
-int div(Graph& g, int s, int b) { return s == kZeroDerivative ? kZeroDerivative : g.binary(Op::Div, s, b); }
 }  // namespace
+
+using detail::add;
+using detail::div;
+using detail::mul;
+using detail::neg;
+using detail::sub;
 
 int centre(Graph& g, int node, int num_vars, std::vector<int>& memo) {
     if (memo_at(memo, node) != kNotDifferentiated) return memo[node];
@@ -57,11 +53,7 @@ int slope(Graph& g, int node, int var, int num_vars, std::vector<int>& slope_mem
         case Op::Const: break;
         case Op::Add: s = add(g, S(n.a), S(n.b)); break;
         case Op::Sub: s = sub(g, S(n.a), S(n.b)); break;
-        case Op::Neg: {
-            const int sa = S(n.a);
-            s = sa == kZeroDerivative ? kZeroDerivative : g.unary(Op::Neg, sa);
-            break;
-        }
+        case Op::Neg: s = neg(g, S(n.a)); break;
         case Op::Mul: s = add(g, mul(g, n.b, S(n.a)), mul(g, C(n.a), S(n.b))); break;
         case Op::Sqr: s = mul(g, g.binary(Op::Add, n.a, C(n.a)), S(n.a)); break;
         case Op::Div: {
