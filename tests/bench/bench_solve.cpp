@@ -1,5 +1,5 @@
 // Serial solve benchmark: for each config, the median wall time of R1 solves (one core), boxes
-// processed and solutions. Not a test: it prints figures to compare, run on a quiet machine.
+// processed and solutions; a batch config's instances are solved in turn, as by the binary. Not a test: it prints figures to compare, run on a quiet machine.
 //   build/tests/bench/bench_solve [--repeat N] [CONFIG.yaml ...]   (default: both paper examples)
 #include <algorithm>
 #include <chrono>
@@ -24,23 +24,29 @@ int main(int argc, char** argv) {
     std::printf("%-24s %8s %10s %10s %10s %10s %10s\n", "config", "runs", "median_s", "min_s", "boxes", "solutions", "certified");
     for (const std::string& path : configs) {
         const io::Config cfg = io::load_config(path);
-        const model::DgpProblem problem(cfg.spec);
+        std::vector<model::DgpProblem> problems;  // every instance of a batch, as the binary solves them
+        for (std::size_t k = 0; k < cfg.lengths.size(); ++k) problems.emplace_back(cfg.instance(k));
+        std::vector<const solve::System*> systems;
+        for (const model::DgpProblem& p : problems) systems.push_back(&p.system());
         std::vector<double> times;
-        solve::DriveResult last;
+        solve::BatchResult last;
         for (int r = 0; r < repeat; ++r) {
-            solve::SerialDriver driver(problem.system(), cfg.options);
+            solve::SerialDriver driver(systems, cfg.options);
+            std::vector<solve::DriveState> starts;
+            for (const model::DgpProblem& p : problems) starts.push_back({{p.canonical_domain()}, {}, {}});
             const auto t0 = std::chrono::steady_clock::now();
-            last = driver.run();
+            last = driver.run_batch(std::move(starts));
             times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         }
         std::sort(times.begin(), times.end());
         std::size_t reported = 0, certified = 0;
-        for (const auto& s : last.solutions)
-            if (problem.report(s)) {
-                ++reported;
-                certified += s.status == solve::SolutionStatus::Certified;
-            }
+        for (std::size_t k = 0; k < problems.size(); ++k)
+            for (const auto& s : problems[k].lift(last.instances[k].solutions, cfg.options))  // R2, R3: to R1
+                if (problems[k].report(s)) {
+                    ++reported;
+                    certified += s.status == solve::SolutionStatus::Certified;
+                }
         std::printf("%-24s %8d %10.3f %10.3f %10llu %10zu %10zu\n", cfg.name.c_str(), repeat, times[times.size() / 2],
-                    times.front(), static_cast<unsigned long long>(last.stats.boxes), reported, certified);
+                    times.front(), static_cast<unsigned long long>(last.stats().boxes), reported, certified);
     }
 }
