@@ -60,6 +60,7 @@ target_link_libraries(cdpr_parallel PUBLIC cdpr_core Boost::mpi Boost::serializa
 # The command line, at build/cdpr-dgp.
 add_executable(cdpr-dgp
   app/main.cpp
+  app/mpi_launch.cpp
   app/check_command.cpp
   app/cli.cpp
   app/interrupt.cpp

@@ -12,8 +12,9 @@
 
 namespace cdpr::app {
 
-// Under mpirun every rank calls it: rank 0 runs the master and writes the results.
-int run_solve(const CliArgs& args, const boost::mpi::communicator& world);
+// Under mpirun every rank calls it: rank 0 runs the master and writes the results. `world` is
+// null when MPI was not initialised (a process started by hand): the serial solver.
+int run_solve(const CliArgs& args, const boost::mpi::communicator* world);
 int run_check(const CliArgs& args);
 
 // The problem of each instance of a config (one, or a batch's); DgpProblem's

@@ -4,6 +4,7 @@
 #include <boost/mpi/environment.hpp>
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,16 +14,22 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include "exit_status.hpp"
+#include "mpi_launch.hpp"
 
 int main(int argc, char** argv) {
     using namespace cdpr;
-    // With or without mpirun (a lone process is a one-rank world: the serial solver).
-    boost::mpi::environment env(argc, argv);
-    const boost::mpi::communicator world;
-    const bool root = world.rank() == 0;
+    // MPI only under an MPI launcher (mpi_launch.hpp); a process started by hand is the serial
+    // solver without MPI_Init, and so is a one-rank world.
+    std::optional<boost::mpi::environment> env;
+    std::optional<boost::mpi::communicator> world;
+    if (app::launched_by_mpi()) {
+        env.emplace(argc, argv);
+        world.emplace();
+    }
+    const bool root = !world || world->rank() == 0;
     try {
         const app::CliArgs args = app::parse_args(std::vector<std::string>(argv + 1, argv + argc));
-        if (args.command == app::Command::Solve) return app::run_solve(args, world);
+        if (args.command == app::Command::Solve) return app::run_solve(args, world ? &*world : nullptr);
         if (!root) return app::kComplete;  // help, version and check print once, from rank 0
         switch (args.command) {
             case app::Command::Help: std::cout << app::help_text(); return app::kComplete;

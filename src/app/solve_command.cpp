@@ -77,10 +77,11 @@ const char* stop_name(solve::StopReason r) {
 
 }  // namespace
 
-int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
+int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
-    const bool master = world.rank() == 0;
+    const int ranks = world ? world->size() : 1;
+    const bool master = !world || world->rank() == 0;
     // Every rank, first thing: a signal (mpirun forwards SIGUSR1 and SIGTERM to all) must not
     // kill a worker before the master has collected its job; only the master acts on it, as
     // soon as the search starts.
@@ -113,14 +114,14 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     }
     // No rank starts work unless every rank could read the config; rank 0 alone reports.
     int worst = status;
-    if (world.size() > 1) boost::mpi::all_reduce(world, status, worst, boost::mpi::maximum<int>());
+    if (ranks > 1) boost::mpi::all_reduce(*world, status, worst, boost::mpi::maximum<int>());
     if (worst != kComplete) {
         if (master) {
             std::cerr << "cdpr-dgp: error: " << (error.empty() ? "another rank could not load the config" : error) << '\n';
             std::cerr.flush();
         }
         // mpirun aborts the job at the first non-zero exit: let rank 0's line out first.
-        if (world.size() > 1) world.barrier();
+        if (ranks > 1) world->barrier();
         return worst;
     }
     const io::Config& config = *loaded;
@@ -130,14 +131,14 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     if (args.bisections_per_job) parallel_options.bisections_per_job = *args.bisections_per_job;
     parallel_options.trace = parallel_options.trace || args.trace;
     if (!master) {
-        parallel::run_worker(world, systems, config.options);
+        parallel::run_worker(*world, systems, config.options);
         return kComplete;
     }
 
     if (!args.quiet) {
         std::cout << "cdpr-dgp: solving " << config.path.string() << ": " << describe(config, problems[0]);
-        if (world.size() > 1)
-            std::cout << "; " << world.size() - 1 << " worker" << (world.size() > 2 ? "s" : "") << ", "
+        if (ranks > 1)
+            std::cout << "; " << ranks - 1 << " worker" << (ranks > 2 ? "s" : "") << ", "
                       << parallel_options.bisections_per_job << " bisections per job";
         std::cout << std::endl;
         if (args.resume) {
@@ -169,13 +170,13 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     control.interrupted = [] { return interrupt_signal() != 0; };
     solve::BatchResult result;
     parallel::ParallelResult distributed;
-    if (world.size() == 1) {
+    if (ranks == 1) {
         if (parallel_options.trace)
             std::cerr << "cdpr-dgp: note: a serial run has no jobs to trace (--trace, parallel.trace need mpirun -np K, K >= 2)\n";
         solve::SerialDriver driver(systems, config.options);
         result = driver.run_batch(std::move(from), control);
     } else {
-        distributed = parallel::run_master(world, systems, config.options, parallel_options, std::move(from), control);
+        distributed = parallel::run_master(*world, systems, config.options, parallel_options, std::move(from), control);
         result = std::move(distributed.batch);
     }
     progress.finish();
@@ -227,7 +228,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
         if (!result.complete())
             out->write("pending.csv", [&](std::ostream& o) { io::write_pending_csv(o, first.system().names, pending[0]); });
     }
-    if (parallel_options.trace && world.size() > 1)
+    if (parallel_options.trace && ranks > 1)
         out->write("trace.csv", [&](std::ostream& o) { io::write_trace_csv(o, distributed.trace); });
     summary.total_s = std::chrono::duration<double>(Clock::now() - start).count();
     out->write("summary.json", [&](std::ostream& o) { o << io::summary_json(summary, io::provenance()).dump(2) << '\n'; });
@@ -254,7 +255,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator& world) {
     if (result.stopped_by == solve::StopReason::Interrupted) {
         std::cerr << "cdpr-dgp: interrupted by " << summary.stopped_by << " with " << summary.pending_boxes
                   << " boxes unexplored; checkpoint written to " << checkpoint_path.string() << "; resume with: "
-                  << (world.size() > 1 ? "mpirun ... " : "") << "cdpr-dgp solve " << config.path.string()
+                  << (ranks > 1 ? "mpirun ... " : "") << "cdpr-dgp solve " << config.path.string()
                   << " --resume " << checkpoint_path.string() << '\n';
         return kInterrupted;
     }

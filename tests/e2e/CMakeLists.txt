@@ -10,6 +10,11 @@ add_test(NAME "e2e: example1" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_solve.py
          ${PROJECT_SOURCE_DIR}/configs/example1.yaml ${_e2e}/expected_example1.txt)
 add_test(NAME "e2e: example2" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_solve.py $<TARGET_FILE:cdpr-dgp>
          ${PROJECT_SOURCE_DIR}/configs/example2.yaml ${_e2e}/expected_example2.txt)
+# A process started by hand skips MPI (src/app/mpi_launch.hpp); CDPR_MPI=1 makes it a one-rank
+# MPI world instead (Open MPI's singleton), which must give the same solutions.
+add_test(NAME "e2e: example2 as a one-rank MPI world (CDPR_MPI=1)" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_solve.py
+         $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR}/configs/example2.yaml ${_e2e}/expected_example2.txt)
+set_tests_properties("e2e: example2 as a one-rank MPI world (CDPR_MPI=1)" PROPERTIES ENVIRONMENT "CDPR_MPI=1")
 # R2 and R3 must find R1's solutions, certified (the same expected rows).
 foreach(_f R2 R3)
   foreach(_ex 1 2)
