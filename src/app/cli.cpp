@@ -55,6 +55,10 @@ Exit status:
   4  interrupted by SIGUSR1, SIGINT or SIGTERM: a checkpoint was written (the message names
      the command that resumes it); results are partial
 
+Environment:
+  CDPR_MPI=1|0        initialise MPI, or not; by default only under a launcher (mpirun, mpiexec,
+                      srun): a process started by hand is the serial solver and skips MPI.
+
 The config keys are documented in README.md ("Configuration"); configs/example1.yaml and
 configs/example2.yaml are the two examples of the paper.
 )";
