@@ -109,33 +109,25 @@ Tape::Tape(const Graph& graph, const std::vector<Expr>& equations, int num_vars)
         close_cone(cone_);
     }
     cone_begin_.push_back(static_cast<int>(cone_.size()));
-    // Prefix unions over the equations [0, rows): of their cones (eval), and of their cones and
-    // their derivatives' cones (jacobian). Marks accumulate over rows.
-    union_begin_.push_back(0);
-    std::fill(in_cone.begin(), in_cone.end(), 0);
-    for (int e = 0; e < m; ++e) {
-        in_cone[roots_[e]] = 1;
-        close_cone(union_);
-        union_begin_.push_back(static_cast<int>(union_.size()));
-    }
-    jac_union_begin_.push_back(0);
-    std::fill(in_cone.begin(), in_cone.end(), 0);
-    for (int e = 0; e < m; ++e) {
-        in_cone[roots_[e]] = 1;
-        for (int j = 0; j < n; ++j)
-            if (jac_roots_[e * n + j] >= 0) in_cone[jac_roots_[e * n + j]] = 1;
-        close_cone(jac_union_);
-        jac_union_begin_.push_back(static_cast<int>(jac_union_.size()));
-    }
-    slope_union_begin_.push_back(0);
-    std::fill(in_cone.begin(), in_cone.end(), 0);
-    for (int e = 0; e < m; ++e) {
-        in_cone[centre_roots_[e]] = 1;
-        for (int j = 0; j < n; ++j)
-            if (slope_roots_[e * n + j] >= 0) in_cone[slope_roots_[e * n + j]] = 1;
-        close_cone(slope_union_);
-        slope_union_begin_.push_back(static_cast<int>(slope_union_.size()));
-    }
+    // Prefix unions over the equations [0, rows): of the cones of first[e] and, if given, of
+    // per_var[e * n + j] (eval: the equations; jacobian: with their derivatives; slopes: the
+    // equations at the centre with their slopes). Marks accumulate over rows.
+    auto prefix_unions = [&](const std::vector<int>& first, const std::vector<int>* per_var, std::vector<int>& begin,
+                             std::vector<int>& out) {
+        begin.push_back(0);
+        std::fill(in_cone.begin(), in_cone.end(), 0);
+        for (int e = 0; e < m; ++e) {
+            in_cone[first[e]] = 1;
+            if (per_var)
+                for (int j = 0; j < n; ++j)
+                    if ((*per_var)[e * n + j] >= 0) in_cone[(*per_var)[e * n + j]] = 1;
+            close_cone(out);
+            begin.push_back(static_cast<int>(out.size()));
+        }
+    };
+    prefix_unions(roots_, nullptr, union_begin_, union_);
+    prefix_unions(roots_, &jac_roots_, jac_union_begin_, jac_union_);
+    prefix_unions(centre_roots_, &slope_roots_, slope_union_begin_, slope_union_);
 }
 
 void Tape::prepare(Workspace& w) const {

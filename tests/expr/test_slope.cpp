@@ -5,6 +5,7 @@
 #include <random>
 
 #include "cdpr/expr/tape.hpp"
+#include "mixed_system.hpp"
 
 using namespace cdpr::expr;
 using cdpr::interval::Box;
@@ -42,15 +43,9 @@ TEST_CASE("slopes of squares and products are the exact divided differences", "[
 
 TEST_CASE("the slope form encloses f at random points of random boxes", "[expr][slope]") {
     Graph g;
-    std::vector<Expr> v;
-    for (int i = 0; i < 4; ++i) v.push_back(variable(g, i));
-    const std::vector<Expr> eqs = {
-        sqr(v[0] - 1.5) + sqr(v[1]) * v[2] - 2.0,
-        v[0] * v[1] * v[2] * v[3] - sqrt(sqr(v[3]) + 1.0),
-        (v[0] + 2.0 * v[3]) / (sqr(v[1]) + 1.0) - v[2],
-        -(v[3] * v[3]) + v[0] - v[1] / 3.0,
-        sqrt(v[0] + 3.0) * (v[2] - v[1]) / (v[3] - 5.0),
-    };
+    std::vector<Expr> eqs = cdpr::test::mixed_system(g);
+    const Expr x0 = variable(g, 0), x1 = variable(g, 1), x2 = variable(g, 2), x3 = variable(g, 3);
+    eqs.push_back(sqrt(x0 + 3.0) * (x2 - x1) / (x3 - 5.0));  // a root of a sum, a quotient of products
     Tape t(g, eqs, 4);
     Workspace w;
     t.prepare(w);

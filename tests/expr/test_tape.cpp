@@ -6,6 +6,7 @@
 #include <random>
 
 #include "cdpr/expr/tape.hpp"
+#include "mixed_system.hpp"
 
 using namespace cdpr::expr;
 using cdpr::interval::Box;
@@ -46,15 +47,7 @@ TEST_CASE("the tape keeps only needed nodes and lists each equation's variables"
 
 TEST_CASE("Jacobians match finite differences at random points", "[expr]") {
     Graph g;
-    std::vector<Expr> v;
-    for (int i = 0; i < 4; ++i) v.push_back(variable(g, i));
-    const std::vector<Expr> eqs = {
-        sqr(v[0] - 1.5) + sqr(v[1]) * v[2] - 2.0,
-        v[0] * v[1] * v[2] * v[3] - sqrt(sqr(v[3]) + 1.0),
-        (v[0] + 2.0 * v[3]) / (sqr(v[1]) + 1.0) - v[2],
-        -(v[3] * v[3]) + v[0] - v[1] / 3.0,
-    };
-    Tape t(g, eqs, 4);
+    Tape t(g, cdpr::test::mixed_system(g), 4);
     Workspace w;
     t.prepare(w);
     std::mt19937 rng(11);
