@@ -192,12 +192,15 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         io::InstanceSummary i;
         i.lengths = config.lengths[k];
         i.status = status_name(r.stopped_by);
-        for (const model::ReportedSolution& s : solutions[k])
+        for (const model::ReportedSolution& s : solutions[k]) {
             (s.status == solve::SolutionStatus::Certified ? i.certified : i.uncertain)++;
+            if (!s.boundary.empty()) ++i.boundary;
+        }
         i.boxes = r.stats.boxes;
         i.pending_boxes = r.pending.size();
         summary.certified += i.certified;
         summary.uncertain += i.uncertain;
+        summary.boundary += i.boundary;
         if (config.batch) summary.instances.push_back(i);
     }
     const model::DgpProblem& first = problems[0];

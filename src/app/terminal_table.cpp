@@ -16,7 +16,9 @@ void print_solution_table(std::ostream& out, const std::vector<model::ReportedSo
     }
     std::snprintf(buf, sizeof buf, " %8s %8s  %-9s %9s %9s %9s", "width", "residual", "stability", "eig1", "eig2",
                   "eig3");
-    out << line << buf << '\n';
+    bool any_boundary = false;
+    for (const model::ReportedSolution& s : solutions) any_boundary = any_boundary || !s.boundary.empty();
+    out << line << buf << (any_boundary ? "  boundary" : "") << '\n';
     for (std::size_t k = 0; k < solutions.size(); ++k) {
         const model::ReportedSolution& s = solutions[k];
         std::snprintf(buf, sizeof buf, "%4zu  %-9s", k + 1, solve::to_string(s.status));
@@ -27,7 +29,7 @@ void print_solution_table(std::ostream& out, const std::vector<model::ReportedSo
         }
         std::snprintf(buf, sizeof buf, " %8.1e %8.1e  %-9s %9.2e %9.2e %9.2e", s.width, s.residual,
                       model::to_string(s.stability), s.eigenvalues[0], s.eigenvalues[1], s.eigenvalues[2]);
-        out << line << buf << '\n';
+        out << line << buf << (s.boundary.empty() ? "" : "  " + s.boundary) << '\n';
     }
 }
 

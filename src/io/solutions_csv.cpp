@@ -25,7 +25,7 @@ std::string solutions_csv_header() {
     for (const char* n : model::kUnknownNames) h += std::string(",") + n;
     h += ",status,width,residual";
     for (const char* n : model::kUnknownNames) h += std::string(",") + n + "_lo," + n + "_hi";
-    h += ",stability,eig1,eig2,eig3,roll,pitch,yaw,gx,gy,gz";
+    h += ",stability,eig1,eig2,eig3,roll,pitch,yaw,gx,gy,gz,boundary";
     return h;
 }
 
@@ -40,7 +40,7 @@ void write_row(std::ostream& out, std::size_t id, const model::ReportedSolution&
     for (double v : s.eigenvalues) out << ',' << csv_number(v);
     for (double v : s.roll_pitch_yaw_deg) out << ',' << csv_number(v);
     for (int c = 0; c < 3; ++c) out << ',' << csv_number(s.center_of_mass(c));
-    out << '\n';
+    out << ',' << s.boundary << '\n';
 }
 
 }  // namespace

@@ -18,10 +18,12 @@ nlohmann::ordered_json box_json(const std::vector<std::string>& names, const int
 nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::ordered_json& provenance) {
     nlohmann::ordered_json j;
     j["schema"] = kSummarySchema;
+    j["csv_schema"] = kSolutionsCsvSchema;
     j["status"] = run.status;
     j["counts"] = {{"solutions", run.certified + run.uncertain},
                    {"certified", run.certified},
-                   {"uncertain", run.uncertain}};
+                   {"uncertain", run.uncertain},
+                   {"boundary", run.boundary}};
     j["stats"] = {{"boxes", run.stats.boxes},
                   {"bisections", run.stats.bisections},
                   {"contractions", run.stats.contractions},
@@ -66,6 +68,7 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
                             {"solutions", i.certified + i.uncertain},
                             {"certified", i.certified},
                             {"uncertain", i.uncertain},
+                            {"boundary", i.boundary},
                             {"boxes", i.boxes},
                             {"pending_boxes", i.pending_boxes}});
         }

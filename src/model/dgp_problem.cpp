@@ -1,6 +1,8 @@
 #include "cdpr/model/dgp_problem.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "cdpr/model/formulation_r1.hpp"
@@ -29,6 +31,17 @@ std::array<Interval, 3> sphere_box(const Vec3& a, double rho) {
     std::array<Interval, 3> b;
     for (int k = 0; k < 3; ++k) b[k] = {interval::down(a(k) - rho), interval::up(a(k) + rho)};
     return b;
+}
+
+// "x3>=4", appended to a ';'-separated list; the bound as the shortest text that reads back exactly.
+void append_bound(std::string& list, const char* name, const char* relation, double bound) {
+    char text[32];
+    for (int digits = 1; digits <= 17; ++digits) {
+        std::snprintf(text, sizeof text, "%.*g", digits, bound);
+        if (std::strtod(text, nullptr) == bound) break;
+    }
+    if (!list.empty()) list += ';';
+    list += std::string(name) + relation + text;
 }
 
 // Equation names to tape indices; the message names the config key, for the line number.
@@ -132,10 +145,12 @@ std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) con
     for (double v : f) r.residual = std::max(r.residual, std::fabs(v));
 
     for (int i = 0; i < kUnknowns; ++i) {
-        const bool inside = s.status == solve::SolutionStatus::Certified
-                                ? requested_[i].contains(r.point[i])
-                                : !interval::intersect(requested_[i], r.enclosure[i]).is_empty();
-        if (!inside) return std::nullopt;
+        const Interval& asked = requested_[i];
+        const Interval& e = r.enclosure[i];
+        if (interval::intersect(asked, e).is_empty()) return std::nullopt;
+        if (e.lo() < asked.lo()) append_bound(r.boundary, kUnknownNames[i], ">=", asked.lo());
+        if (e.hi() > asked.hi()) append_bound(r.boundary, kUnknownNames[i], "<=", asked.hi());
+        r.point[i] = std::clamp(r.point[i], asked.lo(), asked.hi());
     }
 
     // Stability (canonical frame: a rigid motion of the input one, it changes nothing), the

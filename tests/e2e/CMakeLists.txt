@@ -29,6 +29,12 @@ add_test(NAME "e2e: limit and replace" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e
 add_test(NAME "e2e: no solution is complete" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_no_solution.py $<TARGET_FILE:cdpr-dgp>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties("e2e: example1" PROPERTIES TIMEOUT 900)
+# Equilibria on a bound of the requested domain (tau3 = 0; x3 = 4), pinned, R1 = R2 = R3.
+foreach(_b tension domain)
+  add_test(NAME "e2e: equilibria on the ${_b} bound, R1 R2 R3" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_boundary.py
+           $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR}/scripts/mpirun-cdpr ${_e2e}/data/boundary_${_b}.yaml
+           ${_e2e}/expected_boundary_${_b}.txt R1 R2 R3)
+endforeach()
 add_test(NAME "e2e: solutions checker" COMMAND ${Python3_EXECUTABLE} ${_e2e}/test_check_solutions.py
          ${_e2e}/expected_example1.txt)
 
@@ -58,6 +64,11 @@ else()
   add_test(NAME "e2e mpi: random robot (9 equilibria) same as serial"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_mpi_determinism.py $<TARGET_FILE:cdpr-dgp> ${_launcher}
                    ${_e2e}/data/random_robot.yaml --certified 9 2:10000 3:1000)
+  foreach(_b tension domain)
+    add_test(NAME "e2e mpi: equilibria on the ${_b} bound, K=3" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_boundary.py
+             $<TARGET_FILE:cdpr-dgp> ${_launcher} ${_e2e}/data/boundary_${_b}.yaml ${_e2e}/expected_boundary_${_b}.txt
+             R1:3 R3:3)
+  endforeach()
   add_test(NAME "e2e mpi: bad input"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_mpi_bad_input.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${PROJECT_SOURCE_DIR})
   add_test(NAME "e2e mpi: summary parallel section"

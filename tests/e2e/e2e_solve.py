@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """End-to-end: `cdpr-dgp solve CONFIG --out TMP/out` must exit 0, print the table, and write a
-solutions.csv matching the expected rows and a summary.json with every schema-1 key.
+solutions.csv matching the expected rows and a summary.json with every schema-2 key.
 
 Usage: e2e_solve.py CDPR_DGP CONFIG.yaml EXPECTED.txt [SOLVE_OPTION ...]
 """
@@ -30,11 +30,11 @@ def check_summary(path, n):
     for key in ["schema", "status", "counts", "stats", "time", "domain", "config", "provenance"]:
         if key not in s:
             fail(f"summary.json lacks '{key}'")
-    if s["schema"] != 1:
-        fail(f"schema is {s['schema']}, not 1")
+    if s["schema"] != 2 or s.get("csv_schema") != 2:
+        fail(f"schema {s['schema']}, csv_schema {s.get('csv_schema')}, not 2 and 2")
     if s["status"] != "complete":
         fail(f"status is {s['status']}")
-    if s["counts"] != {"solutions": n, "certified": n, "uncertain": 0}:
+    if s["counts"] != {"solutions": n, "certified": n, "uncertain": 0, "boundary": 0}:
         fail(f"counts are {s['counts']}, expected {n} certified")
     for key in ["boxes", "bisections", "contractions", "newton_steps", "discarded"]:
         if not isinstance(s["stats"].get(key), int):

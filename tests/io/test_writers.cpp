@@ -36,6 +36,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
     std::string item;
     std::istringstream in(s);
     while (std::getline(in, item, sep)) out.push_back(item);
+    if (!s.empty() && s.back() == sep && sep != '\n') out.push_back("");  // a last empty field
     return out;
 }
 
@@ -46,7 +47,7 @@ TEST_CASE("solutions.csv has the exact header", "[io][writers]") {
           "id,x1,y1,z1,x2,y2,z2,x3,y3,z3,tau1,tau2,tau3,status,width,residual,"
           "x1_lo,x1_hi,y1_lo,y1_hi,z1_lo,z1_hi,x2_lo,x2_hi,y2_lo,y2_hi,z2_lo,z2_hi,"
           "x3_lo,x3_hi,y3_lo,y3_hi,z3_lo,z3_hi,tau1_lo,tau1_hi,tau2_lo,tau2_hi,tau3_lo,tau3_hi,"
-          "stability,eig1,eig2,eig3,roll,pitch,yaw,gx,gy,gz");
+          "stability,eig1,eig2,eig3,roll,pitch,yaw,gx,gy,gz,boundary");
     std::ostringstream out;
     io::write_solutions_csv(out, {});
     CHECK(out.str() == io::solutions_csv_header() + "\n");
@@ -59,12 +60,13 @@ TEST_CASE("solutions.csv rows are sorted by point, numbered from 1, and round-tr
         solution(-1.0, 5.0, solve::SolutionStatus::Uncertain),
         solution(-1.0, third, solve::SolutionStatus::Certified),
     };
+    in[1].boundary = "tau3>=0;x3>=4";
     std::ostringstream out;
     io::write_solutions_csv(out, in);
     const std::vector<std::string> lines = split(out.str(), '\n');
     REQUIRE(lines.size() == 4);
     const std::size_t columns = split(lines[0], ',').size();
-    CHECK(columns == 1 + 12 + 3 + 24 + 10);
+    CHECK(columns == 1 + 12 + 3 + 24 + 11);
     std::vector<std::vector<std::string>> rows;
     for (std::size_t i = 1; i < lines.size(); ++i) {
         rows.push_back(split(lines[i], ','));
@@ -89,6 +91,8 @@ TEST_CASE("solutions.csv rows are sorted by point, numbered from 1, and round-tr
     CHECK(std::strtod(rows[0][45].c_str(), nullptr) == -20.0);
     CHECK(std::strtod(rows[0][47].c_str(), nullptr) == 1.0 / 7.0);
     CHECK(std::strtod(rows[0][49].c_str(), nullptr) == 3.0);
+    CHECK(rows[0][50].empty());
+    CHECK(rows[1][50] == "tau3>=0;x3>=4");
 
     io::sort_by_point(in);
     CHECK(in[0].point[1] == third);
@@ -115,6 +119,7 @@ TEST_CASE("summary.json has the schema's keys", "[io][writers]") {
     run.searched_canonical[1] = Interval(0, 2);
     run.requested = run.searched_canonical;
     run.certified = 5;
+    run.boundary = 2;
     run.uncertain = 1;
     run.stats.boxes = 100;
     run.stats.bisections = 40;
@@ -126,13 +131,15 @@ TEST_CASE("summary.json has the schema's keys", "[io][writers]") {
 
     for (const char* key : {"schema", "status", "counts", "stats", "time", "domain", "config", "provenance"})
         CHECK(j.contains(key));
-    CHECK(j["schema"] == 1);
+    CHECK(j["schema"] == 2);
+    CHECK(j["csv_schema"] == 2);
     CHECK(j.begin().key() == "schema");
     CHECK(j["status"] == "complete");
     CHECK_FALSE(j.contains("pending"));
     CHECK(j["counts"]["solutions"] == 6);
     CHECK(j["counts"]["certified"] == 5);
     CHECK(j["counts"]["uncertain"] == 1);
+    CHECK(j["counts"]["boundary"] == 2);
     for (const char* key : {"boxes", "bisections", "contractions", "newton_steps", "discarded"})
         CHECK(j["stats"].contains(key));
     CHECK(j["stats"]["boxes"] == 100);

@@ -3,7 +3,9 @@
 // (x1, y1, ..., tau3), ids from 1, numbers with 17 significant digits (they read back exactly).
 // Columns: id, the 12 coordinates, status, width, residual, then lo and hi of each coordinate,
 // then stability, eig1..eig3 (reduced Hessian, N/m), roll, pitch, yaw (degrees, about the base
-// frame's axes) and gx, gy, gz (G in the input frame, m). New columns are appended, never inserted.
+// frame's axes), gx, gy, gz (G in the input frame, m) and boundary (the requested bounds the
+// enclosure straddles, ';'-separated, e.g. "tau3>=0;x3>=4"; empty when inside). New columns are
+// appended, never inserted; kSolutionsCsvSchema counts the changes (summary.json "csv_schema").
 // A batch run's file has four more columns first: instance (from 0), rho1, rho2, rho3 (its cable
 // lengths); ids then count from 1 within each instance.
 #include <array>
@@ -14,6 +16,9 @@
 #include "cdpr/model/dgp_problem.hpp"
 
 namespace cdpr::io {
+
+// 2: the boundary column.
+inline constexpr int kSolutionsCsvSchema = 2;
 
 // Lexicographic order of the points (ties: certified first, then narrower).
 void sort_by_point(std::vector<model::ReportedSolution>& solutions);

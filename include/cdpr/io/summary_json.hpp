@@ -1,6 +1,6 @@
 #pragma once
-// summary.json (schema 1): what was run, how it ended and how long it took. Top-level keys:
-// schema, status, counts, stats, time, domain, checkpoint, config, provenance, pending (only
+// summary.json (schema 2: counts.boundary, csv_schema): what was run, how it ended and how long it took. Top-level keys:
+// schema, csv_schema (of solutions.csv), status, counts, stats, time, domain, checkpoint, config, provenance, pending (only
 // when a limit or a signal stopped the run), parallel (only when more than one rank ran) and
 // instances (batch runs: one entry per instance; counts, stats and pending are the totals).
 #include <array>
@@ -19,13 +19,14 @@
 
 namespace cdpr::io {
 
-inline constexpr int kSummarySchema = 1;
+inline constexpr int kSummarySchema = 2;
 
 // One instance of a batch run (summary.json "instances", instances.csv).
 struct InstanceSummary {
     std::array<double, 3> lengths{};
     std::string status;                      // complete | incomplete | interrupted
     std::size_t certified = 0, uncertain = 0;
+    std::size_t boundary = 0;                // of those, how many straddle a requested bound
     std::uint64_t boxes = 0;
     std::size_t pending_boxes = 0;
 };
@@ -33,6 +34,7 @@ struct InstanceSummary {
 struct RunSummary {
     std::string status = "complete";         // complete | incomplete | interrupted
     std::size_t certified = 0, uncertain = 0;
+    std::size_t boundary = 0;                // solutions whose enclosure straddles a requested bound
     solve::SearchStats stats;
     double total_s = 0.0, solve_s = 0.0;
     std::vector<std::string> names;          // of the unknowns, in box order

@@ -2,7 +2,7 @@
 // One DGP instance ready to solve: the input moved into the canonical frame, the search domain
 // (Sec. 4.2, with the user's overrides), the System of the chosen formulation, and the way back:
 // R2 and R3 solutions are lifted to R1 solutions (lift()), then mapped to the input frame and
-// those outside the requested domain dropped (report()).
+// those whose enclosure misses the requested domain dropped (report()).
 #include <array>
 #include <optional>
 #include <string>
@@ -38,8 +38,13 @@ struct ProblemSpec {
 // A solution in the input frame.
 struct ReportedSolution {
     solve::SolutionStatus status;
-    std::array<double, kUnknowns> point;            // polished point
+    std::array<double, kUnknowns> point;            // polished point, clamped into the requested box
     std::array<interval::Interval, kUnknowns> enclosure;
+    // The bounds of the requested box (a coordinate bound, tau_i >= 0, tau_i <= tension_max) that
+    // the enclosure straddles, e.g. "tau3>=0;x3>=4"; empty when the enclosure lies inside. A
+    // certified solution with a boundary holds exactly one root of the equations, on or next to
+    // the bound: whether it lies inside cannot be decided at this precision (or it lies on it).
+    std::string boundary;
     double width;                                    // largest width of the enclosure
     double residual;                                 // largest |f| of the R1 equations at the point
     // Stability at the polished point and the eigenvalues of the reduced Hessian, ascending (N/m;
@@ -74,8 +79,10 @@ public:
     // and sorted: R1's unchanged, R2's and R3's lifted (lift_to_r1.hpp). `options`: the search's.
     std::vector<solve::Solution> lift(const std::vector<solve::Solution>& found, const solve::SearchOptions& options) const;
 
-    // Maps an R1 solution (canonical frame, from lift) to the input frame; nullopt when it lies
-    // outside the requested domain.
+    // Maps an R1 solution (canonical frame, from lift) to the input frame; nullopt when its
+    // enclosure there is disjoint from the requested domain (no root of it lies inside). One
+    // that straddles a bound is reported with `boundary` set: membership is decided on the
+    // enclosure, never on the rounded point.
     std::optional<ReportedSolution> report(const solve::Solution& s) const;
 
 private:
