@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "cdpr/interval/fp_state.hpp"
 #include "cdpr/model/formulation_r1.hpp"
 #include "cdpr/model/lift_to_r1.hpp"
 #include "cdpr/model/platform_pose.hpp"
@@ -71,6 +72,7 @@ std::vector<int> equation_indices(const std::vector<std::string>& wanted, const 
 
 DgpProblem::DgpProblem(const ProblemSpec& spec)
     : spec_(spec), frame_(validated(spec.instance).robot), robot_(CanonicalRobot::from(spec.instance, frame_)) {
+    const interval::ScopedFpState fp;  // the domain's enclosures below
     const Instance& in = spec.instance;
     tension_max_ = spec.tension_max.value_or(2.0 * in.robot.load.norm());
     if (!(tension_max_ > 0.0) || !std::isfinite(tension_max_))
@@ -119,11 +121,13 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
 std::vector<solve::Solution> DgpProblem::lift(const std::vector<solve::Solution>& found,
                                               const solve::SearchOptions& options) const {
     if (spec_.formulation == Formulation::R1) return found;
+    const interval::ScopedFpState fp;
     return lift_to_r1(found, robot_, r1_, options);
 }
 
 std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) const {
     if (s.point.size() != kUnknowns) throw std::logic_error("DgpProblem::report needs an R1 solution (see lift)");
+    const interval::ScopedFpState fp;
     ReportedSolution r;
     r.status = s.status;
     for (int i = 0; i < 3; ++i) {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cdpr/interval/flush_to_zero.hpp"
+#include "cdpr/interval/fp_state.hpp"
 #include "cdpr/solve/bisector.hpp"
 #include "cdpr/solve/newton_polish.hpp"
 
@@ -149,7 +149,7 @@ Search::Fate Search::process(Box& box, SolutionSet& found, SearchStats& stats) {
 }
 
 SearchResult Search::run(const Box& start, std::uint64_t bisection_budget) {
-    const interval::ScopedFlushToZero ftz;  // subnormals are slow; see flush_to_zero.hpp
+    const interval::ScopedFpState fp;  // round to nearest, DAZ off, FTZ on (fp_state.hpp)
     SearchResult result;
     SolutionSet found;
     std::vector<Box> stack{start};

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "cdpr/interval/extended_division.hpp"
-#include "cdpr/interval/flush_to_zero.hpp"
+#include "cdpr/interval/fp_state.hpp"
 #include "cdpr/interval/interval.hpp"
 
 using cdpr::interval::Interval;
@@ -144,8 +144,9 @@ TEST_CASE("extended division encloses every quotient, in at most two pieces", "[
 }
 
 TEST_CASE("every operation still encloses under flush-to-zero, near the underflow range", "[interval][ftz]") {
-    // The search runs with FTZ on; results below 2^-1022 flush to 0 and the widening must cover it.
-    const cdpr::interval::ScopedFlushToZero ftz;
+    // The search runs with FTZ on; results below 2^-1022 flush to 0 and the widening must cover it,
+    // at either end of an interval (a rule that widened one side only would fail here).
+    const cdpr::interval::ScopedFpState fp;
     std::mt19937_64 rng(99);
     std::uniform_real_distribution<double> mant(-1.0, 1.0);
     std::uniform_int_distribution<int> expo(-1080, -960);
@@ -156,16 +157,44 @@ TEST_CASE("every operation still encloses under flush-to-zero, near the underflo
         const double a = tiny(), b = i % 2 ? tiny() : unit();
         const Interval x(std::min(a, a + std::fabs(a) / 3), std::max(a, a + std::fabs(a) / 3));
         const Interval y(b);
-        const LD px = (LD)x.lo(), py = (LD)y.lo();
-        if (!encloses(x * y, px * py)) ++failures;
-        if (!encloses(x + y, px + py)) ++failures;
-        if (!encloses(x - y, px - py)) ++failures;
-        if (!encloses(sqr(x), px * px)) ++failures;
-        if (!y.contains_zero() && !encloses(x / y, px / py)) ++failures;
+        const LD py = (LD)y.lo();
+        for (const LD px : {(LD)x.lo(), (LD)x.hi()}) {
+            if (!encloses(x * y, px * py)) ++failures;
+            if (!encloses(x + y, px + py)) ++failures;
+            if (!encloses(x - y, px - py)) ++failures;
+            if (!encloses(sqr(x), px * px)) ++failures;
+            if (!y.contains_zero() && !encloses(x / y, px / py)) ++failures;
+        }
         if (!encloses(Interval(0.0) + Interval(0.0), 0.0L)) ++failures;
     }
     REQUIRE(failures == 0);
 }
+
+#ifdef CDPR_HAVE_MXCSR
+TEST_CASE("the interval state is set whatever the caller left (DAZ, upward rounding) and restored", "[interval][ftz]") {
+    // A host program with denormals-are-zero and upward rounding.
+    const unsigned before = _mm_getcsr();
+    std::fesetround(FE_UPWARD);
+    _mm_setcsr(_mm_getcsr() | 0x40);  // DAZ
+    const unsigned host = _mm_getcsr();
+    volatile double sub = 1e-310, big = 1e300;  // volatile: computed at run time, in this state
+    {
+        const cdpr::interval::ScopedFpState fp;
+        CHECK((_mm_getcsr() & 0x40) == 0);                    // DAZ off
+        CHECK((_mm_getcsr() & _MM_FLUSH_ZERO_ON) != 0);       // FTZ on
+        CHECK(std::fegetround() == FE_TONEAREST);
+        const Interval p = Interval(sub) * Interval(big);      // with DAZ, 1e-310 reads as 0
+        CHECK(encloses(p, (LD)sub * (LD)big));               // ~1e-10 (1e-310 has 44 bits)
+        volatile double one = 1.0, three = 3.0;
+        const double third = one / three;                      // round to nearest, not up
+        CHECK(third == 0x1.5555555555555p-2);
+    }
+    CHECK(_mm_getcsr() == host);  // the caller's state back
+    CHECK(std::fegetround() == FE_UPWARD);
+    std::fesetround(FE_TONEAREST);
+    _mm_setcsr(before);
+}
+#endif
 
 TEST_CASE("a NaN never becomes a bound", "[interval]") {
     const double inf = std::numeric_limits<double>::infinity();

@@ -7,6 +7,11 @@
 #include "cdpr/solve/search.hpp"
 #include "cdpr/solve/serial_driver.hpp"
 
+#include <cfenv>
+#if defined(__SSE__) || defined(__x86_64__)
+#include <xmmintrin.h>
+#endif
+
 using namespace cdpr;
 using interval::Box;
 using interval::Interval;
@@ -143,3 +148,29 @@ TEST_CASE("a certified solution's unique region holds that solution only", "[sol
         CHECK(r.solutions.size() == 1);
     }
 }
+
+#if defined(__SSE__) || defined(__x86_64__)
+TEST_CASE("a host's floating-point state (DAZ, upward rounding) changes nothing in the search", "[solve][ftz]") {
+    const solve::System s = circle_hyperbola();
+    solve::Search search(s, {});
+    const auto plain = search.run(s.domain);
+    const unsigned before = _mm_getcsr();
+    std::fesetround(FE_UPWARD);
+    _mm_setcsr(_mm_getcsr() | 0x40);  // denormals-are-zero
+    const unsigned host = _mm_getcsr();
+    const auto hosted = search.run(s.domain);
+    const unsigned after = _mm_getcsr();
+    const int rounding = std::fegetround();
+    std::fesetround(FE_TONEAREST);
+    _mm_setcsr(before);
+    CHECK(after == host);
+    CHECK(rounding == FE_UPWARD);
+    REQUIRE(hosted.solutions.size() == plain.solutions.size());
+    REQUIRE(plain.solutions.size() == 4);
+    for (std::size_t k = 0; k < plain.solutions.size(); ++k) {
+        CHECK(hosted.solutions[k].point == plain.solutions[k].point);  // bit for bit
+        CHECK(hosted.solutions[k].status == plain.solutions[k].status);
+    }
+    CHECK(hosted.stats.boxes == plain.stats.boxes);
+}
+#endif

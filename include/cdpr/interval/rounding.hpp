@@ -17,7 +17,7 @@
 // so e >= 4u|r| + 2^-1023. Then d = RN(r - e) <= r - e + u|r - e| <= r - 4u|r| - 2^-1023 + u|r|(1+4u)
 // + 2^-1075 < r - u|r| - 2^-1075 <= x. The same argument mirrored gives RN(r + e) >= x. Widening
 // therefore never needs to know the operation, and costs one multiply-add and one subtract.
-// Under flush-to-zero (flush_to_zero.hpp, which the search turns on for speed) a result below
+// Under flush-to-zero (fp_state.hpp, which the search turns on for speed) a result below
 // 2^-1022 in magnitude becomes +-0: then |x| <= 2^-1022, e = 2^-1022 and down(0) = -2^-1022 <= x.
 // For a normal r, |r|*2^-51 may flush to 0 only when |r| < 2^-971, where 2^-1022 >= 4u|r| still
 // holds, so the bound above is unchanged; and RN(r - e) can flush to 0 only when r > 0 is within
@@ -36,16 +36,23 @@ namespace cdpr::interval {
 inline constexpr double kWidenRelative = 0x1p-51;
 inline constexpr double kWidenAbsolute = DBL_MIN;  // 2^-1022, the smallest normal number
 
+namespace detail {
+// The widening alone, r -/+ (|r|*2^-51 + 2^-1022): right whenever it is below DBL_MAX (for
+// down) or above -DBL_MAX (for up); otherwise the caller must take down()/up()'s slow path.
+inline double widen_down(double r) { return r - (std::fabs(r) * kWidenRelative + kWidenAbsolute); }
+inline double widen_up(double r) { return r + (std::fabs(r) * kWidenRelative + kWidenAbsolute); }
+}  // namespace detail
+
 // A bound that is <= the exact value whose round-to-nearest is r.
 inline double down(double r) {
-    const double d = r - (std::fabs(r) * kWidenRelative + kWidenAbsolute);
+    const double d = detail::widen_down(r);
     if (d < DBL_MAX) [[likely]] return d;
     return r == r ? DBL_MAX : -std::numeric_limits<double>::infinity();
 }
 
 // A bound that is >= the exact value whose round-to-nearest is r.
 inline double up(double r) {
-    const double u = r + (std::fabs(r) * kWidenRelative + kWidenAbsolute);
+    const double u = detail::widen_up(r);
     if (u > -DBL_MAX) [[likely]] return u;
     return r == r ? -DBL_MAX : std::numeric_limits<double>::infinity();
 }
