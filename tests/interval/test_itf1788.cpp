@@ -11,12 +11,13 @@
 //   mulRevTen b c x                -> project_mul(c, x, b)     hull{x in x : exists b in b, x*b in c}
 //   mulRev b c                     -> project_mul(c, entire, b)
 //   mulRevToPair b c               -> div_extended(c, b)       the two pieces of c / b
-// The unary reverse forms are the one place an unbounded operand is passed: the implicit
-// x = entire, which project_sqr / project_mul only intersect with (their explicit operands
-// are bounded as everywhere else).
+// The unary reverse forms pass the implicit x = entire.
 //
-// Skipped (counted): decorated literals, bounded-ness violations (an empty or unbounded input),
-// and `/` by an interval containing 0, which is documented to give the whole line here.
+// Statements with an empty or unbounded input are run like the others (counted in the table as
+// 'unb'): the solver itself only builds bounded, non-empty intervals, but the core must stay
+// sound for an overflowed bound or an empty operand. None may be skipped ('skip:unb' must be 0).
+// Skipped (counted): decorated literals, and `/` of a non-empty interval by one containing 0,
+// which is documented to give the whole line here.
 //
 // As an extra check the forward vectors also drive the projections: for z = op(x, y) with z the
 // expected tightest result, every (x, y) satisfies the relation, so project_op(z, x, y) must
@@ -230,6 +231,7 @@ double ulps_between(double a, double b) {
 struct OpStats {
     int checked = 0;
     int skipped_decorated = 0, skipped_unbounded = 0, skipped_documented = 0;
+    int unbounded_checked = 0;        // checked cases with an empty or unbounded input
     std::vector<double> widen;        // ulps, one per non-empty expected bound
     std::vector<double> widen_rel;    // bounds in the relative regime (see kRelativeRegime)
     int empty_expected = 0;           // checked cases whose expected result (or a piece) is empty
@@ -283,9 +285,15 @@ const std::map<std::string, Arity> kOps = {
 // The fewest cases each operation must have checked: the counts of the kept files (see
 // tests/data/itf1788/README.md). Fewer means a file or case went missing.
 const std::map<std::string, int> kMinChecked = {
-    {"add", 30},      {"sub", 30},     {"mul", 77},      {"div", 40},
-    {"sqr", 39},      {"sqrt", 39},    {"neg", 7},       {"sqrRev", 8},
-    {"sqrRevBin", 7}, {"mulRev", 36},  {"mulRevTen", 3}, {"mulRevToPair", 36},
+    {"add", 50},       {"sub", 50},     {"mul", 162},     {"div", 108},
+    {"sqr", 42},       {"sqrt", 43},    {"neg", 11},      {"sqrRev", 10},
+    {"sqrRevBin", 11}, {"mulRev", 172}, {"mulRevTen", 5}, {"mulRevToPair", 172},
+};
+// Of those, the cases with an empty or unbounded input (all of them: none is skipped).
+const std::map<std::string, int> kMinUnboundedChecked = {
+    {"add", 20},      {"sub", 20},      {"mul", 85},      {"div", 68},
+    {"sqr", 3},       {"sqrt", 4},      {"neg", 4},       {"sqrRev", 2},
+    {"sqrRevBin", 4}, {"mulRev", 136},  {"mulRevTen", 2}, {"mulRevToPair", 136},
 };
 
 }  // namespace
@@ -323,13 +331,19 @@ TEST_CASE("ITF1788 vectors: our results contain the tightest ones", "[interval][
         const bool decorated = std::any_of(c.in.begin(), c.in.end(), [](auto& l) { return l.decorated; }) ||
                                std::any_of(c.out.begin(), c.out.end(), [](auto& l) { return l.decorated; });
         if (decorated) { ++st.skipped_decorated; continue; }
-        if (!std::all_of(c.in.begin(), c.in.end(), [](auto& l) { return bounded_nonempty(l.value); })) {
-            ++st.skipped_unbounded;
-            continue;
-        }
+        const bool unbounded_input =
+            !std::all_of(c.in.begin(), c.in.end(), [](auto& l) { return bounded_nonempty(l.value); });
         const Interval a = c.in[0].value;
         const Interval b = c.in.size() > 1 ? c.in[1].value : Interval::empty();
-        if (c.op == "div" && b.contains_zero()) { ++st.skipped_documented; continue; }
+        if (c.op == "div" && !a.is_empty() && b.contains_zero()) {
+            // Skipped as a vector, but the documented result is checked.
+            ++st.skipped_documented;
+            const Interval q = a / b;
+            if (!(q.lo() == -kInf && q.hi() == kInf))
+                failures.push_back(c.where + ": documented whole line not given: " + c.text +
+                                   "  ours: " + show(q));
+            continue;
+        }
 
         std::vector<Interval> ours;
         if (c.op == "add") ours = {a + b};
@@ -354,6 +368,7 @@ TEST_CASE("ITF1788 vectors: our results contain the tightest ones", "[interval][
         }
 
         ++st.checked;
+        if (unbounded_input) ++st.unbounded_checked;
         bool ok = true;
         for (std::size_t k = 0; k < c.out.size(); ++k)
             ok = contains_expected(ours[k], c.out[k].value, st) && ok;
@@ -389,24 +404,40 @@ TEST_CASE("ITF1788 vectors: our results contain the tightest ones", "[interval][
               << "widening = doubles between the expected tightest bound and ours, per bound;\n"
               << "'max rel' leaves out bounds below 2^-969 in magnitude (0, subnormal, tiny normal),\n"
               << "where the absolute term 2^-1022 of down()/up() dominates ('max all' has them).\n"
-              << "'empty': cases (or mulRevToPair pieces) expected empty, matched by an empty result.\n";
+              << "'empty': cases (or mulRevToPair pieces) expected empty, matched by an empty result.\n"
+              << "'unb': checked cases with an empty or unbounded input (none may be skipped: 'skip:unb').\n";
     std::cout << std::left << std::setw(13) << "op" << std::right << std::setw(8) << "checked"
-              << std::setw(10) << "skip:unb" << std::setw(10) << "skip:doc" << std::setw(10)
-              << "skip:dec" << std::setw(8) << "proj" << std::setw(9) << "median" << std::setw(12)
+              << std::setw(6) << "unb" << std::setw(10) << "skip:unb" << std::setw(10) << "skip:doc"
+              << std::setw(10) << "skip:dec" << std::setw(8) << "proj" << std::setw(9) << "median" << std::setw(12)
               << "max rel" << std::setw(12) << "max all" << std::setw(10) << "tight" << std::setw(7) << "empty"
               << '\n';
-    for (const auto& [op, ar] : kOps) {
-        (void)ar;
-        const OpStats& st = stats[op];
+    OpStats total;
+    auto print_row = [](const std::string& op, const OpStats& st) {
         const auto tight = std::count(st.widen.begin(), st.widen.end(), 0.0);
         std::cout << std::left << std::setw(13) << op << std::right << std::setw(8) << st.checked
-                  << std::setw(10) << st.skipped_unbounded << std::setw(10) << st.skipped_documented
+                  << std::setw(6) << st.unbounded_checked << std::setw(10) << st.skipped_unbounded
+                  << std::setw(10) << st.skipped_documented
                   << std::setw(10) << st.skipped_decorated << std::setw(8) << st.projection_checked
                   << std::setw(9) << median(st.widen) << std::setw(12) << std::setprecision(4)
                   << maximum(st.widen_rel) << std::setw(12) << maximum(st.widen)
                   << std::setw(6) << tight << '/' << std::left << std::setw(3) << st.widen.size()
                   << std::right << std::setw(7) << st.empty_expected << std::setprecision(6) << '\n';
+    };
+    for (const auto& [op, ar] : kOps) {
+        (void)ar;
+        const OpStats& st = stats[op];
+        print_row(op, st);
+        total.checked += st.checked;
+        total.unbounded_checked += st.unbounded_checked;
+        total.skipped_unbounded += st.skipped_unbounded;
+        total.skipped_documented += st.skipped_documented;
+        total.skipped_decorated += st.skipped_decorated;
+        total.projection_checked += st.projection_checked;
+        total.empty_expected += st.empty_expected;
+        total.widen.insert(total.widen.end(), st.widen.begin(), st.widen.end());
+        total.widen_rel.insert(total.widen_rel.end(), st.widen_rel.begin(), st.widen_rel.end());
     }
+    print_row("total", total);
     for (const auto& f : failures) std::cout << "ITF1788 FAILED " << f << '\n';
     std::cout << std::flush;
 
@@ -414,6 +445,16 @@ TEST_CASE("ITF1788 vectors: our results contain the tightest ones", "[interval][
         INFO("operation " << op << ": checked " << stats[op].checked << ", expected at least " << min);
         CHECK(stats[op].checked >= min);
     }
+    // Statements with an empty or unbounded input are run, not skipped; the second check fails
+    // if they go missing some other way (a file or test case lost, a filter put back).
+    for (const auto& [op, min] : kMinUnboundedChecked) {
+        INFO("operation " << op << ": " << stats[op].skipped_unbounded
+                          << " statements with an empty or unbounded input skipped, "
+                          << stats[op].unbounded_checked << " checked, expected at least " << min);
+        CHECK(stats[op].skipped_unbounded == 0);
+        CHECK(stats[op].unbounded_checked >= min);
+    }
+    CHECK(total.skipped_unbounded == 0);
     INFO(failures.size() << " failing ITF1788 cases (listed on stdout), first: "
                          << (failures.empty() ? std::string("-") : failures.front()));
     REQUIRE(failures.size() == 0);

@@ -1,10 +1,12 @@
 #pragma once
 // A closed real interval [lo, hi] with sound outward rounding (see rounding.hpp for the rule
-// and why it was chosen). The empty interval is [+inf, -inf]; operations take non-empty
-// operands (the solver tests emptiness after every intersection). A bound may become infinite
-// only by overflow; products then follow 0 * inf = 0. Division by an interval that contains 0
-// gives the whole line here (see extended_division.hpp for the two-piece result Newton-type
-// contractors use).
+// and why it was chosen). The empty interval is [+inf, -inf]; the solver tests emptiness after
+// every intersection, but +, -, * and / of two intervals, sqr and sqrt also give an empty result
+// (not always the canonical one) for an empty operand, tested only on paths an empty operand
+// takes anyway (checked, with unbounded operands, by the IEEE 1788 vectors: test_itf1788.cpp).
+// A bound may become infinite only by overflow; products then follow 0 * inf = 0. Division of a
+// non-empty interval by one that contains 0 gives the whole line here (see extended_division.hpp
+// for the two-piece result Newton-type contractors use).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -63,11 +65,26 @@ inline Interval hull(const Interval& a, const Interval& b) {
 
 inline Interval operator-(const Interval& a) { return {-a.hi(), -a.lo()}; }  // exact
 
+namespace detail {
+// The outward-widened sum or difference [down(lo), up(hi)] of two intervals. A NaN bound
+// (inf - inf) needs an empty operand here: a non-empty interval has lo < +inf and hi > -inf, so
+// lo + lo and hi + hi (lo - hi, hi - lo) are never inf - inf otherwise. The result is then empty,
+// not the whole line down()/up() would make of the NaNs (e.g. empty + entire). The check sits
+// in the slow path that down()/up() already take for such bounds, so it costs the data path
+// nothing: the fast test is the same two comparisons as theirs.
+inline Interval add_bounds(double lo, double hi) {
+    const double d = widen_down(lo), u = widen_up(hi);
+    if (d < DBL_MAX && u > -DBL_MAX) [[likely]] return {d, u};
+    if (lo != lo || hi != hi) return Interval::empty();
+    return {down(lo), up(hi)};
+}
+}  // namespace detail
+
 inline Interval operator+(const Interval& a, const Interval& b) {
-    return {down(a.lo() + b.lo()), up(a.hi() + b.hi())};
+    return detail::add_bounds(a.lo() + b.lo(), a.hi() + b.hi());
 }
 inline Interval operator-(const Interval& a, const Interval& b) {
-    return {down(a.lo() - b.hi()), up(a.hi() - b.lo())};
+    return detail::add_bounds(a.lo() - b.hi(), a.hi() - b.lo());
 }
 namespace detail {
 // 0 * inf is 0 in interval arithmetic (a bound can be infinite after an overflow).
@@ -89,9 +106,13 @@ inline Interval operator*(const Interval& a, const Interval& b) {
     // A NaN product (0 * inf) makes the sum NaN; so can inf - inf, for which the slow path gives
     // the same result as this one. One test off the data path instead of one per product.
     const double s = (p1 + p2) + (p3 + p4);
-    if (s != s) [[unlikely]]
+    if (s != s) [[unlikely]] {
+        // An empty operand ([+inf, -inf]) always lands here (its products cancel to NaN); without
+        // this test, empty * [-1, 1] would be the whole line and empty * [0, 0] ~[0, 0].
+        if (a.is_empty() || b.is_empty()) return Interval::empty();
         return detail::mul_min_max(detail::times(a.lo(), b.lo()), detail::times(a.lo(), b.hi()),
                                    detail::times(a.hi(), b.lo()), detail::times(a.hi(), b.hi()));
+    }
     return detail::mul_min_max(p1, p2, p3, p4);
 }
 // Scaling by a double: one product per bound.
@@ -100,21 +121,34 @@ inline Interval operator*(double c, const Interval& a) {
                     : Interval{down(c * a.hi()), up(c * a.lo())};
 }
 inline Interval operator/(const Interval& a, const Interval& b) {
-    if (b.contains_zero()) return Interval::entire();
     // The sign of b fixes which bound of b each bound of a is divided by: two divisions, not four.
+    // Each branch tests b's other bound too (two comparisons, as contains_zero() was): b > 0 with
+    // hi < 0 is the empty b = [+inf, -inf], which would otherwise divide a by +-inf into ~[0, 0].
     double lo, hi;
     if (b.lo() > 0.0) {
+        if (b.hi() < 0.0) [[unlikely]] return Interval::empty();
         lo = a.lo() / (a.lo() >= 0.0 ? b.hi() : b.lo());
         hi = a.hi() / (a.hi() >= 0.0 ? b.lo() : b.hi());
     } else {
+        // b holds 0: the whole line, or nothing for an empty a.
+        if (b.hi() >= 0.0) [[unlikely]] return a.is_empty() ? Interval::empty() : Interval::entire();
         lo = a.hi() / (a.hi() >= 0.0 ? b.hi() : b.lo());
         hi = a.lo() / (a.lo() >= 0.0 ? b.lo() : b.hi());
     }
-    if (!(lo == lo && hi == hi)) return Interval::entire();  // inf / inf
+    // inf / inf. The divisor choice above never divides an infinite bound of a non-empty a by an
+    // infinite bound of b (b's inner bound is finite), so only an empty a gets here.
+    if (!(lo == lo && hi == hi)) [[unlikely]] return a.is_empty() ? Interval::empty() : Interval::entire();
     return {down(lo), up(hi)};
 }
 inline Interval sqr(const Interval& a) {
-    if (a.lo() >= 0.0) return {std::max(0.0, down(a.lo() * a.lo())), up(a.hi() * a.hi())};
+    if (a.lo() >= 0.0) {
+        const double d = detail::widen_down(a.lo() * a.lo());
+        if (d < DBL_MAX) [[likely]] return {std::max(0.0, d), up(a.hi() * a.hi())};
+        // down()'s slow path (lo^2 overflowed), which the empty [+inf, -inf] takes too: it would
+        // give the non-empty [DBL_MAX, inf] here.
+        if (a.is_empty()) return Interval::empty();
+        return {DBL_MAX, up(a.hi() * a.hi())};
+    }
     if (a.hi() <= 0.0) return {std::max(0.0, down(a.hi() * a.hi())), up(a.lo() * a.lo())};
     return {0.0, up(std::max(a.lo() * a.lo(), a.hi() * a.hi()))};
 }
