@@ -86,7 +86,13 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
     // X - m lies in [-r_j, r_j] with r_j = mag(X_j - m_j) (m is the midpoint, so this loses
     // nothing but rounding), and then A (X - m) ⊂ ±|A| r for any interval matrix A: the sums below
     // are of non-negative doubles, bounded above by the factor (1 + g) (see below) plus `tiny`.
-    const double g = (n + 4) * 0x1p-52, tiny = (2 * n + 4) * DBL_MIN;
+    // Underflow (the search runs with flush-to-zero, fp_state.hpp): each product and each partial
+    // sum of a dot product may lose up to 2^-1022 when flushed (2n - 1 flushes for length n), and
+    // a few more in the bound's own operations. `tiny` covers one non-negative sum
+    // (2n - 1 flushes + 5 for the scaling and the final additions); `tiny2` the radii that add the
+    // error of a signed dot product (2n - 1) to an unsigned one (2n - 1) plus up to 10 operations
+    // of their own: (4n + 8) 2^-1022.
+    const double g = (n + 4) * 0x1p-52, tiny = (2 * n + 4) * DBL_MIN, tiny2 = (4 * n + 8) * DBL_MIN;
     double r[kMaxDim];
     for (int j = 0; j < n; ++j)
         r[j] = interval::up(std::max(m_[j] - box[j].lo(), box[j].hi() - m_[j]));
@@ -106,7 +112,7 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
     // rigorous bound on their rounding errors (Rump's method), which is several times cheaper
     // than n^3 interval operations. For a dot product of length n in round-to-nearest (any
     // order, with or without FMA), |fl(a.b) - a.b| <= g_n |a|.|b| with g_n = n u / (1 - n u),
-    // u = 2^-53, plus at most n 2^-1022 from underflow (flush-to-zero included). Below, g = (n + 4) 2^-52 >= 2 g_n covers
+    // u = 2^-53, plus the underflow terms above (tiny2). Below, g = (n + 4) 2^-52 >= 2 g_n covers
     // g_n, the rounding of the bound's own few operations (all on non-negative numbers, so a
     // relative factor (1 + g) covers them), and 2^-52 |mid| the rounding of mid = RN(I - P).
     // The bound B on |C| |Jm| is itself computed in floating point, hence its factor (1 + g).
@@ -139,7 +145,7 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
         for (int j = 0; j < n; ++j) {
             const double B = row_sum[i] * col_max[j];
             const double mid = (i == j ? 1.0 : 0.0) - P[j];
-            const double rad = (A[j] + g * (1.0 + g) * B) * (1.0 + g) + 0x1p-52 * std::fabs(mid) + tiny;
+            const double rad = (A[j] + g * (1.0 + g) * B) * (1.0 + g) + 0x1p-52 * std::fabs(mid) + tiny2;
             const Interval Mij(interval::down(mid - rad), interval::up(mid + rad));
             M_mag_[i * n + j] = Mij.mag();
             if (i == j) one_minus_M_diag_[i] = Interval(1.0) - Mij;
@@ -154,7 +160,7 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
             cfa += Ca[i][k] * std::fabs(fmid);
             cfr += Ca[i][k] * frad;
         }
-        const double rad = (cfr + g * cfa) * (1.0 + g) + tiny;
+        const double rad = (cfr + g * cfa) * (1.0 + g) + tiny2;
         Cf_[i] = Interval(interval::down(cf - rad), interval::up(cf + rad));
         // K_i = m_i - (C f(m))_i + sum_j M_ij (X_j - m_j) ⊂ m_i - (C f(m))_i ± |M| r
         double spread = 0.0;
