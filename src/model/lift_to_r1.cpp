@@ -44,6 +44,11 @@ std::optional<Solution> certify_root(const Solution& s, const CanonicalRobot& ro
     if (around.is_empty()) return std::nullopt;
     const solve::SearchResult found = search.run(around);
     if (found.solutions.size() != 1 || found.solutions[0].status != SolutionStatus::Certified) return std::nullopt;
+    // Newton may have walked to a neighbouring equilibrium: the R1 root is this pose root only
+    // when its pose lies in the pose root's unique region (which holds no other pose root).
+    const Box& e = found.solutions[0].enclosure;
+    for (int i = 0; i < 9; ++i)
+        if (!e[i].subset_of(s.unique_region[i])) return std::nullopt;
     return found.solutions[0];
 }
 

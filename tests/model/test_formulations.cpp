@@ -189,6 +189,35 @@ TEST_CASE("Example 2: R3's spurious roots are dropped by the lift, duplicates me
     for (int i = 0; i < 12; ++i) CHECK(std::fabs(alone[0].point[i] - once[0].point[i]) < 1e-9);
 }
 
+TEST_CASE("the lift's fast path never takes a neighbouring root", "[model][formulations]") {
+    // A certified pose root whose polished point lies next to another equilibrium (constructed:
+    // root A's enclosure and unique region, root B's point): Newton from that point converges to
+    // B, which the fast path must refuse (B is not in A's unique region); the sound path then
+    // finds A.
+    auto spec = test::paper_example(1);
+    spec.formulation = Formulation::R3;
+    const model::DgpProblem p(spec);
+    solve::SerialDriver driver(p.system(), {});
+    const auto found = driver.run();
+    REQUIRE(found.complete());
+    std::vector<solve::Solution> roots;
+    for (const auto& s : found.solutions)
+        if (s.status == solve::SolutionStatus::Certified && p.lift({s}, {}).size() == 1) roots.push_back(s);
+    REQUIRE(roots.size() >= 2);
+    const solve::Solution& a = roots[0];
+    const solve::Solution& b = roots[1];
+    solve::Solution misled = a;
+    misled.point = b.point;
+    const auto lifted = p.lift({misled}, {});
+    REQUIRE(lifted.size() == 1);
+    CHECK(lifted[0].status == solve::SolutionStatus::Certified);
+    for (int i = 0; i < 9; ++i) {
+        INFO("coordinate " << i);
+        CHECK(a.enclosure[i].contains(lifted[0].point[i]));
+        CHECK(std::fabs(lifted[0].point[i] - a.point[i]) < 1e-9);
+    }
+}
+
 TEST_CASE("Example 1: R1, R2 and R3 return the same 6 certified equilibria", "[model][formulations][e2e]") {
     check_formulations_agree(test::paper_example(1));
 }

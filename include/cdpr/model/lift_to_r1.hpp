@@ -6,7 +6,9 @@
 //   pose of it can balance (enclose_tensions); when there are none it holds no equilibrium;
 // - a certified pose root: the tensions are recovered in double (recover_tensions), the point is
 //   Newton-polished on R1, and when all twelve R1 residuals are small there, the R1 search on a
-//   small box around it gives R1's Krawczyk certificate (and inflates its unique region);
+//   small box around it gives R1's Krawczyk certificate (and inflates its unique region); it is
+//   taken only when its pose enclosure lies in the pose root's unique region (Newton may have
+//   converged to a neighbouring root);
 // - otherwise (an uncertain box, a root whose point is no equilibrium, no certificate): the R1
 //   search on the sound 12-box, which proves a spurious root's box empty, certifies, or leaves
 //   uncertain boxes. Either way nothing is reported that R1 did not confirm.
