@@ -11,6 +11,8 @@
 #include "cdpr/model/platform_pose.hpp"
 #include "cdpr/model/pose_filter.hpp"
 #include "cdpr/model/tension_filter.hpp"
+#include "cdpr/solve/krawczyk.hpp"
+#include "cdpr/solve/solution_set.hpp"
 
 namespace cdpr::model {
 
@@ -120,9 +122,12 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
 
 std::vector<solve::Solution> DgpProblem::lift(const std::vector<solve::Solution>& found,
                                               const solve::SearchOptions& options) const {
-    if (spec_.formulation == Formulation::R1) return found;
     const interval::ScopedFpState fp;
-    return lift_to_r1(found, robot_, r1_, options);
+    std::vector<solve::Solution> r1 = spec_.formulation == Formulation::R1 ? found : lift_to_r1(found, robot_, r1_, options);
+    solve::Krawczyk krawczyk(r1_.tape);
+    expr::Workspace w;
+    r1_.tape.prepare(w);
+    return solve::merge_duplicate_roots(std::move(r1), [&](const Box& b) { return krawczyk.proves_unique(b, w); });
 }
 
 std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) const {

@@ -58,6 +58,42 @@ std::vector<Solution> SolutionSet::sorted() const {
     return all;
 }
 
+std::vector<Solution> merge_duplicate_roots(std::vector<Solution> sorted,
+                                            const std::function<bool(const Box&)>& proves_unique) {
+    auto certified = [](const Solution& s) { return s.status == SolutionStatus::Certified; };
+    for (std::size_t i = 0; i < sorted.size(); ++i) {
+        if (!certified(sorted[i])) continue;
+        for (std::size_t j = i + 1; j < sorted.size();) {
+            Solution& a = sorted[i];
+            const Solution& b = sorted[j];
+            if (!certified(b) || !a.enclosure.intersects(b.enclosure)) {
+                ++j;
+                continue;
+            }
+            const Box hull = interval::hull(a.enclosure, b.enclosure);
+            if (!proves_unique(hull)) {
+                ++j;
+                continue;
+            }
+            Box widest = hull;
+            if (a.unique_region.max_width() > widest.max_width()) widest = a.unique_region;
+            if (b.unique_region.max_width() > widest.max_width()) widest = b.unique_region;
+            if (b.enclosure.max_width() < a.enclosure.max_width()) {
+                a.point = b.point;
+                a.residual = b.residual;
+            }
+            a.enclosure = interval::intersect(a.enclosure, b.enclosure);
+            for (std::size_t k = 0; k < a.point.size(); ++k)
+                a.point[k] = std::clamp(a.point[k], a.enclosure[k].lo(), a.enclosure[k].hi());
+            a.unique_region = widest;
+            sorted.erase(sorted.begin() + static_cast<long>(j));
+            j = i + 1;  // the narrower enclosure may now meet others differently: look again
+        }
+    }
+    std::sort(sorted.begin(), sorted.end(), [](const Solution& a, const Solution& b) { return a.point < b.point; });
+    return sorted;
+}
+
 const char* to_string(SolutionStatus s) { return s == SolutionStatus::Certified ? "certified" : "uncertain"; }
 
 }  // namespace cdpr::solve

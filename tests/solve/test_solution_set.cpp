@@ -1,6 +1,7 @@
 // De-duplication and merging rules of the solution list.
 #include <catch2/catch.hpp>
 
+#include "cdpr/solve/krawczyk.hpp"
 #include "cdpr/solve/solution_set.hpp"
 
 using namespace cdpr;
@@ -67,4 +68,37 @@ TEST_CASE("touching uncertain boxes merge into their hull; certified regions abs
     CHECK(s2.size() == 2);
     CHECK(s2.covers(box2(0.8, 1.2, 1.8, 2.2)));
     CHECK_FALSE(s2.covers(box2(0.8, 1.6, 1.8, 2.2)));
+}
+
+TEST_CASE("one root reached from two boxes is reported once; two roots stay two", "[solve]") {
+    // Roots of x^2 = 1e-12, y = x: (+-1e-6, +-1e-6). Krawczyk with the interval Jacobian decides.
+    expr::Graph g;
+    const auto x = expr::variable(g, 0), y = expr::variable(g, 1);
+    const expr::Tape t(g, {sqr(x) - 1e-12, y - x}, 2);
+    expr::Workspace w;
+    t.prepare(w);
+    solve::Krawczyk k(t);
+    const auto unique = [&](const Box& b) { return k.proves_unique(b, w); };
+    // The root (1e-6, 1e-6) from two sides: enclosures that overlap, each only its own unique region.
+    solve::Solution left = certified(1e-6, 1e-6, 1e-9, 1e-9), right = left;
+    left.enclosure = box2(1e-6 - 3e-9, 1e-6 + 1e-9, 1e-6 - 3e-9, 1e-6 + 1e-9);
+    right.enclosure = box2(1e-6 - 1e-9, 1e-6 + 3e-9, 1e-6 - 1e-9, 1e-6 + 3e-9);
+    left.unique_region = left.enclosure;
+    right.unique_region = right.enclosure;
+    right.point = {1e-6 + 1e-10, 1e-6 + 1e-10};
+    solve::SolutionSet set;
+    set.add(left);
+    set.add(right);
+    REQUIRE(set.size() == 2);  // neither lies in the other's unique region
+    const auto merged = solve::merge_duplicate_roots(set.sorted(), unique);
+    REQUIRE(merged.size() == 1);
+    CHECK(merged[0].enclosure.contains(std::vector<double>{1e-6, 1e-6}.data()));
+    CHECK(merged[0].enclosure.max_width() <= 2e-9 + 1e-15);  // the intersection
+    CHECK(k.proves_unique(merged[0].unique_region, w));
+    // Two roots in boxes that meet between them (marked certified): the hull holds both, the test
+    // fails, and both stay.
+    solve::Solution neg = certified(-1e-6, -1e-6, 1e-9, 1e-9), pos = certified(1e-6, 1e-6, 1e-9, 1e-9);
+    neg.enclosure = neg.unique_region = box2(-1.5e-6, 1e-7, -1.5e-6, 1e-7);
+    pos.enclosure = pos.unique_region = box2(-1e-7, 1.5e-6, -1e-7, 1.5e-6);
+    CHECK(solve::merge_duplicate_roots({neg, pos}, unique).size() == 2);
 }

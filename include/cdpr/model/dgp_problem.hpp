@@ -76,7 +76,9 @@ public:
     const interval::Box& requested_domain() const { return requested_; }
 
     // The solutions of system() as R1 solutions (12 unknowns, R1's certificate), de-duplicated
-    // and sorted: R1's unchanged, R2's and R3's lifted (lift_to_r1.hpp). `options`: the search's.
+    // and sorted: R1's as found, R2's and R3's lifted (lift_to_r1.hpp); then two certified ones
+    // that are one root reached from two boxes are merged (solve::merge_duplicate_roots).
+    // `options`: the search's.
     std::vector<solve::Solution> lift(const std::vector<solve::Solution>& found, const solve::SearchOptions& options) const;
 
     // Maps an R1 solution (canonical frame, from lift) to the input frame; nullopt when its

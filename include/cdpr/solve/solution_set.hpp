@@ -6,6 +6,7 @@
 //   solution);
 // - uncertain boxes that touch are merged into their hull (order-independent: the result is the
 //   hull of each connected group).
+#include <functional>
 #include <vector>
 
 #include "cdpr/solve/solution.hpp"
@@ -29,5 +30,14 @@ public:
 private:
     std::vector<Solution> certified_, uncertain_;
 };
+
+// One root reached from two boxes can give two certified solutions whose enclosures intersect
+// while neither lies in the other's unique region (add() keeps both). When the hull of the two
+// is proved to hold one root only (`proves_unique`, e.g. Krawczyk with the interval Jacobian),
+// they are that root: one solution, its enclosure the intersection of the two (both hold the
+// root), its unique region the widest box proved. `sorted` in, sorted out; the pairs are taken in
+// that order, so the result does not depend on how the boxes were searched.
+std::vector<Solution> merge_duplicate_roots(std::vector<Solution> sorted,
+                                            const std::function<bool(const interval::Box&)>& proves_unique);
 
 }  // namespace cdpr::solve
