@@ -11,6 +11,7 @@ add_library(cdpr_core
   model/formulation_r1.cpp
   model/formulation_r2.cpp
   model/formulation_r3.cpp
+  model/input_frame_check.cpp
   model/lift_to_r1.cpp
   model/platform_pose.cpp
   model/pose_filter.cpp

@@ -195,12 +195,14 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         for (const model::ReportedSolution& s : solutions[k]) {
             (s.status == solve::SolutionStatus::Certified ? i.certified : i.uncertain)++;
             if (!s.boundary.empty()) ++i.boundary;
+            if (s.verified) ++i.verified;
         }
         i.boxes = r.stats.boxes;
         i.pending_boxes = r.pending.size();
         summary.certified += i.certified;
         summary.uncertain += i.uncertain;
         summary.boundary += i.boundary;
+        summary.verified += i.verified;
         if (config.batch) summary.instances.push_back(i);
     }
     const model::DgpProblem& first = problems[0];

@@ -23,7 +23,8 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
     j["counts"] = {{"solutions", run.certified + run.uncertain},
                    {"certified", run.certified},
                    {"uncertain", run.uncertain},
-                   {"boundary", run.boundary}};
+                   {"boundary", run.boundary},
+                   {"verified", run.verified}};
     j["stats"] = {{"boxes", run.stats.boxes},
                   {"bisections", run.stats.bisections},
                   {"contractions", run.stats.contractions},
@@ -69,6 +70,7 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
                             {"certified", i.certified},
                             {"uncertain", i.uncertain},
                             {"boundary", i.boundary},
+                            {"verified", i.verified},
                             {"boxes", i.boxes},
                             {"pending_boxes", i.pending_boxes}});
         }

@@ -73,7 +73,10 @@ std::vector<int> equation_indices(const std::vector<std::string>& wanted, const 
 }  // namespace
 
 DgpProblem::DgpProblem(const ProblemSpec& spec)
-    : spec_(spec), frame_(validated(spec.instance).robot), robot_(CanonicalRobot::from(spec.instance, frame_)) {
+    : spec_(spec),
+      frame_(validated(spec.instance).robot),
+      robot_(CanonicalRobot::from(spec.instance, frame_)),
+      check_(spec.instance) {
     const interval::ScopedFpState fp;  // the domain's enclosures below
     const Instance& in = spec.instance;
     tension_max_ = spec.tension_max.value_or(2.0 * in.robot.load.norm());
@@ -146,6 +149,19 @@ std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) con
     for (int i = 9; i < 12; ++i) {
         r.point[i] = s.point[i];
         r.enclosure[i] = s.enclosure[i];
+    }
+    if (r.status == solve::SolutionStatus::Certified) {
+        Box mapped(kUnknowns);
+        for (int i = 0; i < kUnknowns; ++i) mapped[i] = r.enclosure[i];
+        if (const std::optional<Box> proved = check_.verify(mapped)) {
+            r.verified = true;
+            for (int i = 0; i < kUnknowns; ++i) {
+                r.enclosure[i] = (*proved)[i];
+                r.point[i] = std::clamp(r.point[i], r.enclosure[i].lo(), r.enclosure[i].hi());
+            }
+        } else {
+            r.status = solve::SolutionStatus::Uncertain;
+        }
     }
     r.width = 0.0;
     for (const Interval& e : r.enclosure) r.width = std::max(r.width, e.width());

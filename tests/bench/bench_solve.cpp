@@ -1,5 +1,6 @@
 // Serial solve benchmark: for each config, the median wall time of R1 solves (one core), boxes
-// processed and solutions; a batch config's instances are solved in turn, as by the binary. Not a test: it prints figures to compare, run on a quiet machine.
+// processed and solutions, and the median time of what follows the search (lift, the final
+// check of each certified solution on the input's numbers, mapping: report_ms); a batch config's instances are solved in turn, as by the binary. Not a test: it prints figures to compare, run on a quiet machine.
 //   build/tests/bench/bench_solve [--repeat N] [CONFIG.yaml ...]   (default: both paper examples)
 #include <algorithm>
 #include <chrono>
@@ -21,7 +22,8 @@ int main(int argc, char** argv) {
         else configs.push_back(argv[i]);
     }
     if (configs.empty()) configs = {CDPR_SOURCE_DIR "/configs/example1.yaml", CDPR_SOURCE_DIR "/configs/example2.yaml"};
-    std::printf("%-24s %8s %10s %10s %10s %10s %10s\n", "config", "runs", "median_s", "min_s", "boxes", "solutions", "certified");
+    std::printf("%-24s %8s %10s %10s %10s %10s %10s %10s %10s\n", "config", "runs", "median_s", "min_s", "boxes", "solutions",
+                "certified", "verified", "report_ms");
     for (const std::string& path : configs) {
         const io::Config cfg = io::load_config(path);
         std::vector<model::DgpProblem> problems;  // every instance of a batch, as the binary solves them
@@ -39,14 +41,23 @@ int main(int argc, char** argv) {
             times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         }
         std::sort(times.begin(), times.end());
-        std::size_t reported = 0, certified = 0;
-        for (std::size_t k = 0; k < problems.size(); ++k)
-            for (const auto& s : problems[k].lift(last.instances[k].solutions, cfg.options))  // R2, R3: to R1
-                if (problems[k].report(s)) {
-                    ++reported;
-                    certified += s.status == solve::SolutionStatus::Certified;
-                }
-        std::printf("%-24s %8d %10.3f %10.3f %10llu %10zu %10zu\n", cfg.name.c_str(), repeat, times[times.size() / 2],
-                    times.front(), static_cast<unsigned long long>(last.stats().boxes), reported, certified);
+        std::size_t reported = 0, certified = 0, verified = 0;
+        std::vector<double> report_times;
+        for (int r = 0; r < repeat; ++r) {
+            reported = certified = verified = 0;
+            const auto t0 = std::chrono::steady_clock::now();
+            for (std::size_t k = 0; k < problems.size(); ++k)
+                for (const auto& s : problems[k].lift(last.instances[k].solutions, cfg.options))  // R2, R3: to R1
+                    if (const auto rep = problems[k].report(s)) {
+                        ++reported;
+                        certified += rep->status == solve::SolutionStatus::Certified;
+                        verified += rep->verified;
+                    }
+            report_times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }
+        std::sort(report_times.begin(), report_times.end());
+        std::printf("%-24s %8d %10.3f %10.3f %10llu %10zu %10zu %10zu %10.3f\n", cfg.name.c_str(), repeat,
+                    times[times.size() / 2], times.front(), static_cast<unsigned long long>(last.stats().boxes), reported,
+                    certified, verified, 1e3 * report_times[report_times.size() / 2]);
     }
 }

@@ -114,7 +114,8 @@ def main():
             summary = json.load(open(os.path.join(out, "summary.json"), encoding="utf-8"))
             rows = read_solutions(os.path.join(out, "solutions.csv"))
             n_bound = sum(1 for _, bnd in expected if bnd)
-            want = {"solutions": len(expected), "certified": len(expected), "uncertain": 0, "boundary": n_bound}
+            want = {"solutions": len(expected), "certified": len(expected), "uncertain": 0, "boundary": n_bound,
+                    "verified": len(expected)}
             got = {k: summary["counts"].get(k) for k in want}
             if summary["status"] != "complete" or got != want:
                 failures.append(f"{run}: status {summary['status']}, counts {summary['counts']}, expected {want}")

@@ -34,7 +34,7 @@ def check_summary(path, n):
         fail(f"schema {s['schema']}, csv_schema {s.get('csv_schema')}, not 2 and 2")
     if s["status"] != "complete":
         fail(f"status is {s['status']}")
-    if s["counts"] != {"solutions": n, "certified": n, "uncertain": 0, "boundary": 0}:
+    if s["counts"] != {"solutions": n, "certified": n, "uncertain": 0, "boundary": 0, "verified": n}:
         fail(f"counts are {s['counts']}, expected {n} certified")
     for key in ["boxes", "bisections", "contractions", "newton_steps", "discarded"]:
         if not isinstance(s["stats"].get(key), int):

@@ -120,6 +120,7 @@ TEST_CASE("summary.json has the schema's keys", "[io][writers]") {
     run.requested = run.searched_canonical;
     run.certified = 5;
     run.boundary = 2;
+    run.verified = 4;
     run.uncertain = 1;
     run.stats.boxes = 100;
     run.stats.bisections = 40;
@@ -140,6 +141,7 @@ TEST_CASE("summary.json has the schema's keys", "[io][writers]") {
     CHECK(j["counts"]["certified"] == 5);
     CHECK(j["counts"]["uncertain"] == 1);
     CHECK(j["counts"]["boundary"] == 2);
+    CHECK(j["counts"]["verified"] == 4);
     for (const char* key : {"boxes", "bisections", "contractions", "newton_steps", "discarded"})
         CHECK(j["stats"].contains(key));
     CHECK(j["stats"]["boxes"] == 100);

@@ -30,6 +30,9 @@ TEST_CASE("random robots with a known equilibrium: the solver returns it", "[mod
         for (const auto& s : r.solutions) {
             const auto rep = p.report(s);
             if (!rep) continue;
+            // Every certified solution is re-proved on the user's numbers (input_frame_check.hpp).
+            if (s.status == solve::SolutionStatus::Certified) CHECK(rep->verified);
+            CHECK(rep->verified == (rep->status == solve::SolutionStatus::Certified));
             bool same = true;
             for (int i = 0; i < 12; ++i) same = same && std::fabs(rep->point[i] - known->pose[i]) < 1e-6;
             if (same) {

@@ -1,5 +1,5 @@
 #pragma once
-// summary.json (schema 2: counts.boundary, csv_schema): what was run, how it ended and how long it took. Top-level keys:
+// summary.json (schema 2: counts.boundary and counts.verified, csv_schema): what was run, how it ended and how long it took. Top-level keys:
 // schema, csv_schema (of solutions.csv), status, counts, stats, time, domain, checkpoint, config, provenance, pending (only
 // when a limit or a signal stopped the run), parallel (only when more than one rank ran) and
 // instances (batch runs: one entry per instance; counts, stats and pending are the totals).
@@ -27,6 +27,7 @@ struct InstanceSummary {
     std::string status;                      // complete | incomplete | interrupted
     std::size_t certified = 0, uncertain = 0;
     std::size_t boundary = 0;                // of those, how many straddle a requested bound
+    std::size_t verified = 0;                // certified ones re-proved on the user's numbers
     std::uint64_t boxes = 0;
     std::size_t pending_boxes = 0;
 };
@@ -35,6 +36,7 @@ struct RunSummary {
     std::string status = "complete";         // complete | incomplete | interrupted
     std::size_t certified = 0, uncertain = 0;
     std::size_t boundary = 0;                // solutions whose enclosure straddles a requested bound
+    std::size_t verified = 0;                // certified solutions re-proved on the user's numbers
     solve::SearchStats stats;
     double total_s = 0.0, solve_s = 0.0;
     std::vector<std::string> names;          // of the unknowns, in box order

@@ -10,6 +10,7 @@
 
 #include "cdpr/model/canonical_robot.hpp"
 #include "cdpr/model/formulation.hpp"
+#include "cdpr/model/input_frame_check.hpp"
 #include "cdpr/model/pose_filter.hpp"
 #include "cdpr/model/stability.hpp"
 #include "cdpr/solve/search_options.hpp"
@@ -38,6 +39,9 @@ struct ProblemSpec {
 // A solution in the input frame.
 struct ReportedSolution {
     solve::SolutionStatus status;
+    // Certified solutions only: the certificate was re-proved on the user's own numbers
+    // (input_frame_check.hpp). A solution whose re-proof fails is reported uncertain instead.
+    bool verified = false;
     std::array<double, kUnknowns> point;            // polished point, clamped into the requested box
     std::array<interval::Interval, kUnknowns> enclosure;
     // The bounds of the requested box (a coordinate bound, tau_i >= 0, tau_i <= tension_max) that
@@ -81,7 +85,8 @@ public:
     // `options`: the search's.
     std::vector<solve::Solution> lift(const std::vector<solve::Solution>& found, const solve::SearchOptions& options) const;
 
-    // Maps an R1 solution (canonical frame, from lift) to the input frame; nullopt when its
+    // Maps an R1 solution (canonical frame, from lift) to the input frame, re-proving a certified
+    // one there on the user's numbers (its enclosure is then the box so proved); nullopt when its
     // enclosure there is disjoint from the requested domain (no root of it lies inside). One
     // that straddles a bound is reported with `boundary` set: membership is decided on the
     // enclosure, never on the rounded point.
@@ -95,6 +100,7 @@ private:
     interval::Box requested_;
     solve::System system_;
     solve::System r1_;  // R2, R3: the R1 system the solutions are lifted to
+    InputFrameCheck check_;
 };
 
 }  // namespace cdpr::model

@@ -1,0 +1,114 @@
+#include "cdpr/model/input_frame_check.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "cdpr/interval/fp_state.hpp"
+#include "cdpr/interval/verified_solve3.hpp"
+#include "cdpr/solve/krawczyk.hpp"
+
+namespace cdpr::model {
+
+using expr::Expr;
+using interval::Box;
+using interval::Interval;
+
+namespace {
+
+using V3 = std::array<Interval, 3>;
+
+V3 minus(const Vec3& a, const Vec3& b) { return {Interval(a(0)) - b(0), Interval(a(1)) - b(1), Interval(a(2)) - b(2)}; }
+V3 cross(const V3& u, const V3& v) {
+    return {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+}
+Interval norm2(const V3& u) { return sqr(u[0]) + sqr(u[1]) + sqr(u[2]); }
+
+expr::Tape build_tape(const Instance& in) {
+    const interval::ScopedFpState fp;
+    const Robot& r = in.robot;
+    // Eq. (8): alpha d2 + beta d3 + gamma (d2 x d3) = G' - B1', with d_i = B_i' - B1'.
+    const V3 d2 = minus(r.platform[1], r.platform[0]), d3 = minus(r.platform[2], r.platform[0]);
+    const V3 n = cross(d2, d3), rhs = minus(r.center_of_mass, r.platform[0]);
+    interval::Matrix3I A;
+    for (int i = 0; i < 3; ++i) A[i] = {d2[i], d3[i], n[i]};
+    const std::optional<interval::Vector3I> coef = interval::verified_solve3(A, rhs);
+    if (!coef) throw std::invalid_argument("the platform points B1', B2', B3' are collinear to within rounding");
+    const Interval d32 = norm2(minus(r.platform[2], r.platform[1]));
+
+    expr::Graph g;
+    auto c = [&](const Interval& v) { return expr::constant(g, v); };
+    Expr y[12];
+    for (int i = 0; i < 12; ++i) y[i] = expr::variable(g, i);
+    auto b = [&](int i, int k) { return y[3 * i + k]; };
+    auto dist2 = [&](int i, int j) { return sqr(b(i, 0) - b(j, 0)) + sqr(b(i, 1) - b(j, 1)) + sqr(b(i, 2) - b(j, 2)); };
+    std::vector<Expr> f;
+    f.push_back(dist2(1, 0) - c(norm2(d2)));
+    f.push_back(dist2(2, 0) - c(norm2(d3)));
+    f.push_back(dist2(2, 1) - c(d32));
+    for (int i = 0; i < 3; ++i) {
+        const Interval rho(in.lengths[i]);
+        f.push_back(sqr(b(i, 0) - c(r.base[i](0))) + sqr(b(i, 1) - c(r.base[i](1))) + sqr(b(i, 2) - c(r.base[i](2))) -
+                    c(sqr(rho)));
+    }
+    // Cable i pulls with (tau_i / rho_i)(A_i - b_i); the load L acts at g; moments about A1.
+    Expr t[3];
+    for (int i = 0; i < 3; ++i) t[i] = y[9 + i] * c(Interval(1.0) / Interval(in.lengths[i]));
+    Expr u[3], v[3], gr[3], pull[3][3], arm[3][3];  // gr = g - A1
+    for (int k = 0; k < 3; ++k) {
+        u[k] = b(1, k) - b(0, k);
+        v[k] = b(2, k) - b(0, k);
+    }
+    const Expr uv[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    for (int k = 0; k < 3; ++k) {
+        gr[k] = (b(0, k) - c(r.base[0](k))) + c((*coef)[0]) * u[k] + c((*coef)[1]) * v[k] + c((*coef)[2]) * uv[k];
+        for (int i = 0; i < 3; ++i) {
+            pull[i][k] = c(r.base[i](k)) - b(i, k);
+            arm[i][k] = b(i, k) - c(r.base[0](k));
+        }
+    }
+    for (int k = 0; k < 3; ++k) {
+        Expr s = c(r.load(k));
+        for (int i = 0; i < 3; ++i) s = s + t[i] * pull[i][k];
+        f.push_back(s);
+    }
+    for (int k = 0; k < 3; ++k) {
+        const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+        Expr s = gr[k1] * c(r.load(k2)) - gr[k2] * c(r.load(k1));
+        for (int i = 0; i < 3; ++i) s = s + t[i] * (arm[i][k1] * pull[i][k2] - arm[i][k2] * pull[i][k1]);
+        f.push_back(s);
+    }
+    return expr::Tape(g, f, 12);
+}
+
+}  // namespace
+
+InputFrameCheck::InputFrameCheck(const Instance& instance) : tape_(build_tape(instance)) {}
+
+std::optional<Box> InputFrameCheck::verify(const Box& enclosure) const {
+    const interval::ScopedFpState fp;
+    solve::Krawczyk krawczyk(tape_);
+    expr::Workspace w;
+    tape_.prepare(w);
+    // The mapping from the canonical frame widened the box and the canonical problem's root is
+    // not exactly this one: try the box as it is, then slightly inflated copies.
+    for (const double scale : {0.0, 1e-12, 1e-10, 1e-8, 1e-6}) {
+        Box trial = enclosure;
+        for (std::size_t i = 0; i < trial.size(); ++i) {
+            const double r = std::max(enclosure[i].width(), scale * (1.0 + std::fabs(enclosure[i].mid())));
+            if (scale > 0.0) trial[i] = {interval::down(enclosure[i].lo() - r), interval::up(enclosure[i].hi() + r)};
+        }
+        if (!krawczyk.proves_unique(trial, w)) continue;
+        // Exactly one root in trial; Krawczyk steps keep it and narrow the box around it.
+        for (int it = 0; it < 8; ++it) {
+            Box next = trial;
+            if (krawczyk.step(next, w) == solve::Krawczyk::Outcome::NoSolution) return std::nullopt;  // cannot happen
+            const bool shrunk = next.max_width() < 0.5 * trial.max_width();
+            trial = next;
+            if (!shrunk) break;
+        }
+        return trial;
+    }
+    return std::nullopt;
+}
+
+}  // namespace cdpr::model
