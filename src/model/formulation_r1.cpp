@@ -22,7 +22,7 @@ std::array<T, 12> r1_equations(const CanonicalRobot& r, const T* y, Lift lift) {
     std::copy(geometric.begin(), geometric.end(), f.begin());
     // (10): sum_i (tau_i / rho_i) [b_i - a_i; a_i x b_i] = Q [e_z; g x e_z], g x e_z = (g_y, -g_x, 0).
     T t[3];
-    for (int i = 0; i < 3; ++i) t[i] = tau[i] * lift(1.0 / r.rho[i]);
+    for (int i = 0; i < 3; ++i) t[i] = tau[i] * lift(r.exact.inv_rho[i]);
     const auto gb1 = detail::center_of_mass_xy_from_b1<T>(r, y, lift);
     const T gx = x[0][0] + gb1[0];
     const T gy = x[0][1] + gb1[1];
@@ -72,7 +72,7 @@ std::array<T, 3> screw_equations(const CanonicalRobot& r, const T* y, Lift lift)
         const T gx = j == 0 ? gb1[0] : gb1[0] - (p(j, 0) - p(0, 0));
         const T gy = j == 0 ? gb1[1] : gb1[1] - (p(j, 1) - p(0, 1));
         const T load = gy * axis[0] - gx * axis[1];
-        return cable * (y[9 + i] * lift(1.0 / r.rho[i])) + lift(Q) * load;
+        return cable * (y[9 + i] * lift(r.exact.inv_rho[i])) + lift(Q) * load;
     };
     return {equation(0, 1, 2), equation(1, 0, 2), equation(2, 0, 1)};
 }
@@ -83,7 +83,7 @@ solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain,
     expr::Graph graph;  // the tape copies what it needs
     Expr y[12];
     for (int i = 0; i < 12; ++i) y[i] = expr::variable(graph, i);
-    auto lift = [&](double c) { return expr::constant(graph, c); };
+    auto lift = [&](const auto& c) { return expr::constant(graph, c); };
     const auto f = r1_equations<Expr>(robot, y, lift);
     std::vector<Expr> extra;
     if (redundant) {
@@ -106,11 +106,11 @@ std::vector<std::string> r1_equation_names(bool redundant) {
 }
 
 std::array<double, 12> r1_residuals(const CanonicalRobot& robot, const double* y) {
-    return r1_equations<double>(robot, y, [](double c) { return c; });
+    return r1_equations<double>(robot, y, detail::PointLift{});
 }
 
 std::array<double, 3> r1_screw_residuals(const CanonicalRobot& robot, const double* y) {
-    return screw_equations<double>(robot, y, [](double c) { return c; });
+    return screw_equations<double>(robot, y, detail::PointLift{});
 }
 
 }  // namespace cdpr::model

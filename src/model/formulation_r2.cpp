@@ -37,7 +37,7 @@ std::vector<std::string> r2_equation_names(bool redundant, R2Tensions rows) {
 }
 
 std::array<double, 9> r2_residuals(const CanonicalRobot& robot, const double* pose, R2Tensions rows) {
-    return r2_all<double>(robot, pose, [](double c) { return c; }, rows);
+    return r2_all<double>(robot, pose, detail::PointLift{}, rows);
 }
 
 }  // namespace cdpr::model

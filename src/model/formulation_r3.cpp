@@ -36,7 +36,7 @@ std::vector<std::string> r3_equation_names(bool redundant) {
 }
 
 std::array<double, 9> r3_residuals(const CanonicalRobot& robot, const double* pose) {
-    return r3_equations<double>(robot, pose, [](double c) { return c; });
+    return r3_equations<double>(robot, pose, detail::PointLift{});
 }
 
 }  // namespace cdpr::model

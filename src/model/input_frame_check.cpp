@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "cdpr/interval/fp_state.hpp"
-#include "cdpr/interval/verified_solve3.hpp"
+#include "cdpr/model/canonical_robot.hpp"
 #include "cdpr/solve/krawczyk.hpp"
 
 namespace cdpr::model {
@@ -15,26 +15,10 @@ using interval::Interval;
 
 namespace {
 
-using V3 = std::array<Interval, 3>;
-
-V3 minus(const Vec3& a, const Vec3& b) { return {Interval(a(0)) - b(0), Interval(a(1)) - b(1), Interval(a(2)) - b(2)}; }
-V3 cross(const V3& u, const V3& v) {
-    return {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-}
-Interval norm2(const V3& u) { return sqr(u[0]) + sqr(u[1]) + sqr(u[2]); }
-
 expr::Tape build_tape(const Instance& in) {
     const interval::ScopedFpState fp;
     const Robot& r = in.robot;
-    // Eq. (8): alpha d2 + beta d3 + gamma (d2 x d3) = G' - B1', with d_i = B_i' - B1'.
-    const V3 d2 = minus(r.platform[1], r.platform[0]), d3 = minus(r.platform[2], r.platform[0]);
-    const V3 n = cross(d2, d3), rhs = minus(r.center_of_mass, r.platform[0]);
-    interval::Matrix3I A;
-    for (int i = 0; i < 3; ++i) A[i] = {d2[i], d3[i], n[i]};
-    const std::optional<interval::Vector3I> coef = interval::verified_solve3(A, rhs);
-    if (!coef) throw std::invalid_argument("the platform points B1', B2', B3' are collinear to within rounding");
-    const Interval d32 = norm2(minus(r.platform[2], r.platform[1]));
-
+    const ExactConstants exact = exact_constants(in);
     expr::Graph g;
     auto c = [&](const Interval& v) { return expr::constant(g, v); };
     Expr y[12];
@@ -42,17 +26,15 @@ expr::Tape build_tape(const Instance& in) {
     auto b = [&](int i, int k) { return y[3 * i + k]; };
     auto dist2 = [&](int i, int j) { return sqr(b(i, 0) - b(j, 0)) + sqr(b(i, 1) - b(j, 1)) + sqr(b(i, 2) - b(j, 2)); };
     std::vector<Expr> f;
-    f.push_back(dist2(1, 0) - c(norm2(d2)));
-    f.push_back(dist2(2, 0) - c(norm2(d3)));
-    f.push_back(dist2(2, 1) - c(d32));
-    for (int i = 0; i < 3; ++i) {
-        const Interval rho(in.lengths[i]);
+    f.push_back(dist2(1, 0) - c(exact.d2_norm2));
+    f.push_back(dist2(2, 0) - c(exact.d3_norm2));
+    f.push_back(dist2(2, 1) - c(exact.d32_norm2));
+    for (int i = 0; i < 3; ++i)
         f.push_back(sqr(b(i, 0) - c(r.base[i](0))) + sqr(b(i, 1) - c(r.base[i](1))) + sqr(b(i, 2) - c(r.base[i](2))) -
-                    c(sqr(rho)));
-    }
+                    c(exact.rho2[i]));
     // Cable i pulls with (tau_i / rho_i)(A_i - b_i); the load L acts at g; moments about A1.
     Expr t[3];
-    for (int i = 0; i < 3; ++i) t[i] = y[9 + i] * c(Interval(1.0) / Interval(in.lengths[i]));
+    for (int i = 0; i < 3; ++i) t[i] = y[9 + i] * c(exact.inv_rho[i]);
     Expr u[3], v[3], gr[3], pull[3][3], arm[3][3];  // gr = g - A1
     for (int k = 0; k < 3; ++k) {
         u[k] = b(1, k) - b(0, k);
@@ -60,7 +42,7 @@ expr::Tape build_tape(const Instance& in) {
     }
     const Expr uv[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
     for (int k = 0; k < 3; ++k) {
-        gr[k] = (b(0, k) - c(r.base[0](k))) + c((*coef)[0]) * u[k] + c((*coef)[1]) * v[k] + c((*coef)[2]) * uv[k];
+        gr[k] = (b(0, k) - c(r.base[0](k))) + c(exact.alpha) * u[k] + c(exact.beta) * v[k] + c(exact.gamma) * uv[k];
         for (int i = 0; i < 3; ++i) {
             pull[i][k] = c(r.base[i](k)) - b(i, k);
             arm[i][k] = b(i, k) - c(r.base[0](k));

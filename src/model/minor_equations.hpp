@@ -8,17 +8,21 @@
 // m_g(P) = (g - P) x e_z = ((g - P)_y, -(g - P)_x, 0), the load's.
 #include <array>
 
+#include "cdpr/interval/tight_ops.hpp"
 #include "pose_terms.hpp"
 
 namespace cdpr::model::detail {
 
 template <class T, class Lift>
 std::array<T, 3> line_moment(const CanonicalRobot& r, const T* y, Lift lift, int cable, const Vec3& pole) {
-    const Vec3 d = r.a[cable] - pole;
+    interval::Interval d[3];  // a_cable - pole, enclosed
     T c[3];
-    for (int k = 0; k < 3; ++k) c[k] = y[3 * cable + k] - lift(pole(k));
-    return {lift(d(1)) * c[2] - lift(d(2)) * c[1], lift(d(2)) * c[0] - lift(d(0)) * c[2],
-            lift(d(0)) * c[1] - lift(d(1)) * c[0]};
+    for (int k = 0; k < 3; ++k) {
+        d[k] = interval::tight_sub(r.a[cable](k), pole(k));
+        c[k] = y[3 * cable + k] - lift(pole(k));
+    }
+    return {lift(d[1]) * c[2] - lift(d[2]) * c[1], lift(d[2]) * c[0] - lift(d[0]) * c[2],
+            lift(d[0]) * c[1] - lift(d[1]) * c[0]};
 }
 
 // Eqs. (15)-(17): with the pole at A_p the moment of cable p vanishes, so the 4x4 minors of M

@@ -1,7 +1,8 @@
 #pragma once
 // Private to model/: the parts every formulation shares, written for a numeric type T
 // (expr::Expr or double) so that the tapes and the double residuals come from one formula.
-// `y` holds the pose x1, y1, z1, x2, ..., z3 (canonical frame); `lift` turns a constant into a T.
+// `y` holds the pose x1, y1, z1, x2, ..., z3 (canonical frame); `lift` turns a constant (a double
+// or an enclosure) into a T.
 #include <array>
 #include <string>
 #include <vector>
@@ -14,6 +15,12 @@ namespace cdpr::model::detail {
 
 inline double sqr(double v) { return v * v; }
 
+// The lift of the double residuals: a constant is itself, an enclosure its midpoint.
+struct PointLift {
+    double operator()(double c) const { return c; }
+    double operator()(const interval::Interval& c) const { return c.mid(); }
+};
+
 // The geometric equations: (5a-c), the rigid platform |b_i - b_j|^2 = |b_i' - b_j'|^2, and
 // (6a-c), the cable lengths |b_i - a_i|^2 = rho_i^2.
 template <class T, class Lift>
@@ -21,12 +28,12 @@ std::array<T, 6> geometric_equations(const CanonicalRobot& r, const T* y, Lift l
     auto p = [&](int i, int k) { return y[3 * i + k]; };
     auto dist2 = [&](int i, int j) { return sqr(p(i, 0) - p(j, 0)) + sqr(p(i, 1) - p(j, 1)) + sqr(p(i, 2) - p(j, 2)); };
     std::array<T, 6> f;
-    f[0] = dist2(1, 0) - lift(r.d2.squaredNorm());
-    f[1] = dist2(2, 0) - lift(r.d3.squaredNorm());
-    f[2] = dist2(2, 1) - lift((r.d3 - r.d2).squaredNorm());
+    f[0] = dist2(1, 0) - lift(r.exact.d2_norm2);
+    f[1] = dist2(2, 0) - lift(r.exact.d3_norm2);
+    f[2] = dist2(2, 1) - lift(r.exact.d32_norm2);
     for (int i = 0; i < 3; ++i)
         f[3 + i] = sqr(p(i, 0) - lift(r.a[i](0))) + sqr(p(i, 1) - lift(r.a[i](1))) + sqr(p(i, 2) - lift(r.a[i](2))) -
-                   lift(r.rho[i] * r.rho[i]);
+                   lift(r.exact.rho2[i]);
     return f;
 }
 
@@ -40,16 +47,16 @@ std::array<T, 6> geometric_equations(const CanonicalRobot& r, const T* y, Lift l
 template <class Lift>
 std::array<expr::Expr, 3> platform_newton_rows(const CanonicalRobot& r, const expr::Expr* y, Lift lift) {
     auto p = [&](int i, int k) { return y[3 * i + k]; };
-    auto row = [&](int i, int j, double d2) {
+    auto row = [&](int i, int j, const interval::Interval& d2) {
         expr::Expr dot = (p(i, 0) - lift(r.a[j](0))) * (p(j, 0) - lift(r.a[i](0)));
         expr::Expr base = sqr(lift(r.a[i](0)) - lift(r.a[j](0)));
         for (int k = 1; k < 3; ++k) {
             dot = dot + (p(i, k) - lift(r.a[j](k))) * (p(j, k) - lift(r.a[i](k)));
             base = base + sqr(lift(r.a[i](k)) - lift(r.a[j](k)));
         }
-        return dot + lift(0.5) * (lift(d2) + base - lift(r.rho[i] * r.rho[i]) - lift(r.rho[j] * r.rho[j]));
+        return dot + lift(0.5) * (lift(d2) + base - lift(r.exact.rho2[i]) - lift(r.exact.rho2[j]));
     };
-    return {row(1, 0, r.d2.squaredNorm()), row(2, 0, r.d3.squaredNorm()), row(2, 1, (r.d3 - r.d2).squaredNorm())};
+    return {row(1, 0, r.exact.d2_norm2), row(2, 0, r.exact.d3_norm2), row(2, 1, r.exact.d32_norm2)};
 }
 
 // The tape's equation order, for every formulation: Newton (solve/krawczyk.hpp) uses the first
@@ -80,8 +87,9 @@ std::array<T, 2> center_of_mass_xy_from_b1(const CanonicalRobot& r, const T* y, 
         u[k] = y[3 + k] - y[k];
         v[k] = y[6 + k] - y[k];
     }
-    return {lift(r.alpha) * u[0] + lift(r.beta) * v[0] + lift(r.gamma) * (u[1] * v[2] - u[2] * v[1]),
-            lift(r.alpha) * u[1] + lift(r.beta) * v[1] + lift(r.gamma) * (u[2] * v[0] - u[0] * v[2])};
+    const auto& e = r.exact;
+    return {lift(e.alpha) * u[0] + lift(e.beta) * v[0] + lift(e.gamma) * (u[1] * v[2] - u[2] * v[1]),
+            lift(e.alpha) * u[1] + lift(e.beta) * v[1] + lift(e.gamma) * (u[2] * v[0] - u[0] * v[2])};
 }
 
 }  // namespace cdpr::model::detail

@@ -20,11 +20,8 @@ bool contract_tensions(const CanonicalRobot& r, interval::Box& box) {
     if (!lu.isInvertible()) return true;
     const Eigen::Matrix3d C = lu.inverse();
 
-    Interval t[3], inv_rho[3];
-    for (int i = 0; i < 3; ++i) {
-        inv_rho[i] = Interval(1.0) / Interval(r.rho[i]);
-        t[i] = box[9 + i] * inv_rho[i];
-    }
+    Interval t[3];
+    for (int i = 0; i < 3; ++i) t[i] = box[9 + i] * r.exact.inv_rho[i];
     Interval CA[3][3], Cb[3];
     for (int i = 0; i < 3; ++i) {
         Cb[i] = C(i, 2) * Interval(r.load);  // the right-hand side is (0, 0, Q)
@@ -42,7 +39,7 @@ bool contract_tensions(const CanonicalRobot& r, interval::Box& box) {
         if (t[i].is_empty()) return false;
     }
     for (int i = 0; i < 3; ++i) {
-        box[9 + i] = interval::intersect(box[9 + i], t[i] * Interval(r.rho[i]));
+        box[9 + i] = interval::intersect(box[9 + i], t[i] * Interval(r.rho[i]));  // tau = rho t, exact rho
         if (box[9 + i].is_empty()) return false;
     }
     return true;

@@ -7,6 +7,9 @@
 
 #include "cdpr/interval/extended_division.hpp"
 #include "cdpr/interval/fp_state.hpp"
+#include "cdpr/interval/tight_ops.hpp"
+
+#include <boost/multiprecision/cpp_int.hpp>
 #include "cdpr/interval/interval.hpp"
 
 using cdpr::interval::Interval;
@@ -205,4 +208,52 @@ TEST_CASE("a NaN never becomes a bound", "[interval]") {
     CHECK(q.contains(1e300));
     CHECK(q.contains(1e-300));
     CHECK_FALSE(q.is_empty());
+}
+
+TEST_CASE("tight constant arithmetic is exact where it claims a point, an enclosure elsewhere", "[interval]") {
+    using boost::multiprecision::cpp_rational;
+    const cdpr::interval::ScopedFpState fp;
+    std::mt19937_64 rng(2027);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::uniform_int_distribution<int> small(-64, 64), expo(-1074, 1000);
+    // Half the operands are small integers or halves (exact results common), half arbitrary,
+    // some near the underflow and overflow ranges.
+    auto draw = [&](int kind) -> double {
+        switch (kind % 4) {
+            case 0: return small(rng) / 2.0;
+            case 1: return u(rng) * 10.0;
+            case 2: return std::ldexp(u(rng), expo(rng));
+            default: return std::ldexp(std::round(u(rng) * 64), small(rng));
+        }
+    };
+    auto inside = [](const Interval& r, const cpp_rational& exact) {
+        return cpp_rational(r.lo()) <= exact && exact <= cpp_rational(r.hi());
+    };
+    int points = 0, failures = 0;
+    for (int i = 0; i < 40000; ++i) {
+        const double a = draw(i), b = draw(i / 4);
+        if (!std::isfinite(a) || !std::isfinite(b)) continue;
+        const cpp_rational A(a), B(b);
+        const Interval results[4] = {cdpr::interval::tight_add(a, b), cdpr::interval::tight_sub(a, b),
+                                     cdpr::interval::tight_mul(a, b), cdpr::interval::tight_sqr(a)};
+        const cpp_rational exact[4] = {A + B, A - B, A * B, A * A};
+        for (int k = 0; k < 4; ++k) {
+            if (!std::isfinite(results[k].lo()) || !std::isfinite(results[k].hi())) continue;  // overflow
+            if (!inside(results[k], exact[k])) {
+                ++failures;
+                WARN("op " << k << " a " << a << " b " << b << " -> [" << results[k].lo() << ", " << results[k].hi() << "]");
+            }
+            points += results[k].lo() == results[k].hi();
+        }
+        if (b != 0.0) {
+            const Interval q = cdpr::interval::tight_div(a, b);
+            if (std::isfinite(q.lo()) && std::isfinite(q.hi()) && !inside(q, A / B)) {
+                ++failures;
+                WARN("div a " << a << " b " << b << " -> [" << q.lo() << ", " << q.hi() << "]");
+            }
+            points += q.lo() == q.hi();
+        }
+    }
+    CHECK(failures == 0);
+    CHECK(points > 10000);  // the exact cases are found
 }
