@@ -35,6 +35,10 @@ foreach(_b tension domain)
            $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR}/scripts/mpirun-cdpr ${_e2e}/data/boundary_${_b}.yaml
            ${_e2e}/expected_boundary_${_b}.txt R1 R2 R3)
 endforeach()
+# 20 robots of the population benchmark: known equilibria found, independent check, R1 = R2 = R3.
+add_test(NAME "e2e: robot population subset" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_population.py
+         $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
+set_tests_properties("e2e: robot population subset" PROPERTIES TIMEOUT 1200)
 add_test(NAME "e2e: solutions checker" COMMAND ${Python3_EXECUTABLE} ${_e2e}/test_check_solutions.py
          ${_e2e}/expected_example1.txt)
 

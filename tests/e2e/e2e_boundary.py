@@ -9,12 +9,10 @@ Usage: e2e_boundary.py CDPR_DGP MPIRUN_CDPR CONFIG.yaml EXPECTED.txt RUN...
   RUN: "F" (formulation F, serial) or "F:K" (formulation F under mpirun -np K)
 
 EXPECTED.txt: per line the 12 numbers x1 .. tau3 and the boundary text ("-": none).
-The independent check uses the config's own numbers, not the solver's equations: the rotation is
-rebuilt from the three platform points, then cable lengths, platform distances, and the force
-and moment balance of the cables and the load about A1 are checked in the input frame.
+Every row must pass the independent check of scripts/equilibrium_check.py (the config's own
+numbers, not the solver's equations).
 """
 import json
-import math
 import os
 import sys
 import tempfile
@@ -22,6 +20,9 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from mpi_common import NAMES, launcher_env, read_solutions, run_group  # noqa: E402
 from verdict import finish  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import equilibrium_check  # noqa: E402
 
 TIMEOUT_S = 300
 
@@ -35,53 +36,6 @@ def read_config(path):
         m = re.search(r"^\s*" + key + r":\s*(\[.*\])", text, re.M)
         return ast.literal_eval(m.group(1))
     return {k: value(k) for k in ["base", "platform", "center_of_mass", "load", "lengths"]}
-
-
-def sub(a, b): return [x - y for x, y in zip(a, b)]
-def add(a, b): return [x + y for x, y in zip(a, b)]
-def dot(a, b): return sum(x * y for x, y in zip(a, b))
-def cross(a, b): return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-def scale(s, a): return [s * x for x in a]
-def norm(a): return math.sqrt(dot(a, a))
-
-
-def frame(p):
-    """An orthonormal frame (3 columns) built from three points."""
-    u = sub(p[1], p[0])
-    e1 = scale(1 / norm(u), u)
-    w = cross(u, sub(p[2], p[0]))
-    e3 = scale(1 / norm(w), w)
-    return [e1, cross(e3, e1), e3]
-
-
-def equilibrium_problems(robot, point):
-    """What is wrong with point as an equilibrium of robot (empty: nothing, to 1e-9 relative)."""
-    a, bp, rho, load = robot["base"], robot["platform"], robot["lengths"], robot["load"]
-    b = [point[3 * i:3 * i + 3] for i in range(3)]
-    tau = point[9:12]
-    problems = []
-    for i in range(3):
-        if abs(norm(sub(b[i], a[i])) - rho[i]) > 1e-9 * rho[i]:
-            problems.append(f"cable {i + 1} has length {norm(sub(b[i], a[i]))}, not {rho[i]}")
-        for j in range(i + 1, 3):
-            want = norm(sub(bp[j], bp[i]))
-            if abs(norm(sub(b[j], b[i])) - want) > 1e-9 * want:
-                problems.append(f"platform points {i + 1}, {j + 1} are {norm(sub(b[j], b[i]))} apart, not {want}")
-        if tau[i] < -1e-12 * norm(load):
-            problems.append(f"tau{i + 1} = {tau[i]} < 0")
-    # g = b1 + R (g' - b1'), R mapping the platform frame's triad onto the posed one.
-    fp, fb = frame(bp), frame(b)
-    local = [dot(sub(robot["center_of_mass"], bp[0]), e) for e in fp]
-    g = add(b[0], add(add(scale(local[0], fb[0]), scale(local[1], fb[1])), scale(local[2], fb[2])))
-    force, moment = list(load), cross(sub(g, a[0]), load)
-    for i in range(3):
-        f = scale(tau[i] / rho[i], sub(a[i], b[i]))
-        force = add(force, f)
-        moment = add(moment, cross(sub(b[i], a[0]), f))
-    size = norm(load) * (1 + max(rho))
-    if norm(force) > 1e-9 * norm(load) or norm(moment) > 1e-9 * size:
-        problems.append(f"not balanced: force {force}, moment {moment}")
-    return problems
 
 
 def read_expected(path):
@@ -134,7 +88,7 @@ def main():
             for k, row in enumerate(rows):
                 if k not in used:
                     failures.append(f"{run}: extra row {row['id']}: {row['_point']}")
-                for p in equilibrium_problems(robot, row["_point"]):
+                for p in equilibrium_check.problems(robot, row["_point"]):
                     failures.append(f"{run}: row {row['id']}: {p}")
                 for n, v in zip(NAMES, row["_point"]):
                     lo, hi = summary["domain"]["requested"][n]
