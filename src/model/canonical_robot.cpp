@@ -50,7 +50,8 @@ CanonicalRobot CanonicalRobot::from(const Instance& in, const CanonicalFrame& fr
     c.alpha = c.exact.alpha.mid();
     c.beta = c.exact.beta.mid();
     c.gamma = c.exact.gamma.mid();
-    c.load = in.robot.load.norm();
+    c.load = 1.0;
+    c.load_newtons = in.robot.load.norm();
     c.rho = in.lengths;
     return c;
 }

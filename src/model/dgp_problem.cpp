@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "cdpr/interval/fp_state.hpp"
+#include "cdpr/interval/tight_ops.hpp"
 #include "cdpr/model/formulation_r1.hpp"
 #include "cdpr/model/lift_to_r1.hpp"
 #include "cdpr/model/platform_pose.hpp"
@@ -96,9 +97,11 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
             canonical[3 * i + k] = interval::intersect(sphere[k], around[k]);
         }
     }
+    // The canonical tensions are in units of |load| (canonical_robot.hpp).
+    const double Q = robot_.load_newtons;
     for (int i = 9; i < 12; ++i) {
         requested_[i] = spec.domain[i].value_or(Interval(0.0, tension_max_));
-        canonical[i] = requested_[i];
+        canonical[i] = {interval::tight_div(requested_[i].lo(), Q).lo(), interval::tight_div(requested_[i].hi(), Q).hi()};
     }
     for (int i = 0; i < kUnknowns; ++i)
         if (requested_[i].is_empty() || canonical[i].is_empty())
@@ -146,9 +149,10 @@ std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) con
             r.enclosure[3 * i + k] = e[k];
         }
     }
+    const double Q = robot_.load_newtons;  // canonical tensions are in units of |load|
     for (int i = 9; i < 12; ++i) {
-        r.point[i] = s.point[i];
-        r.enclosure[i] = s.enclosure[i];
+        r.point[i] = s.point[i] * Q;
+        r.enclosure[i] = {interval::tight_mul(s.enclosure[i].lo(), Q).lo(), interval::tight_mul(s.enclosure[i].hi(), Q).hi()};
     }
     if (r.status == solve::SolutionStatus::Certified) {
         Box mapped(kUnknowns);
@@ -182,7 +186,7 @@ std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) con
     // platform's orientation and G (input frame).
     const StabilityAnalysis st = analyse_stability(robot_, s.point.data());
     r.stability = st.status;
-    r.eigenvalues = st.eigenvalues;
+    for (int k = 0; k < 3; ++k) r.eigenvalues[k] = st.eigenvalues[k] * Q;  // to N/m
     std::array<Vec3, 3> b;
     for (int i = 0; i < 3; ++i) b[i] = Vec3(r.point[3 * i], r.point[3 * i + 1], r.point[3 * i + 2]);
     const Vec3 rpy = roll_pitch_yaw(platform_rotation(spec_.instance.robot.platform, b)) * kDegreesPerRadian;

@@ -96,6 +96,7 @@ solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain,
     s.tape = expr::Tape(graph, equations, 12);
     s.names = {"x1", "y1", "z1", "x2", "y2", "z2", "x3", "y3", "z3", "tau1", "tau2", "tau3"};
     s.domain = domain;
+    s.split_first = 9;  // the pose before the tensions (solve/system.hpp)
     return s;
 }
 

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kMagic = "cdpr-dgp checkpoint 2\n";  // 1: one instance only, never released
+const std::string kMagic = "cdpr-dgp checkpoint 3\n";  // 1: one instance only, never released; 2: tensions in N
 
 [[noreturn]] void fail(const fs::path& file, const std::string& what) {
     throw CheckpointError(file.string() + ": " + what);

@@ -159,7 +159,8 @@ SearchResult Search::run(const Box& start, std::uint64_t bisection_budget) {
         stack.pop_back();
         if (process(box, found, result.stats) != Fate::Split) continue;
         const Interval* J = newton_.last_jacobian_valid() ? newton_.last_jacobian() : nullptr;
-        const std::size_t k = choose_bisection_variable(options_.bisector, box, J, m);
+        const std::size_t k = choose_bisection_variable(options_.bisector, box, J, m,
+                                                        static_cast<std::size_t>(system_->split_first), options_.epsilon);
         auto [lower, upper] = box.bisect(k);
         ++result.stats.bisections;
         stack.push_back(upper);

@@ -78,12 +78,13 @@ inline std::optional<KnownEquilibrium> random_known_equilibrium(std::mt19937_64&
     return k;
 }
 
-// The pose in the canonical frame of the problem (tensions unchanged).
+// The pose in the canonical frame of the problem, the tensions in its unit (|load|).
 inline std::array<double, 12> to_canonical(const model::DgpProblem& p, const std::array<double, 12>& pose) {
     std::array<double, 12> c = pose;
     for (int i = 0; i < 3; ++i) {
         const model::Vec3 v = p.frame().to_canonical(model::Vec3(pose[3 * i], pose[3 * i + 1], pose[3 * i + 2]));
         for (int k = 0; k < 3; ++k) c[3 * i + k] = v(k);
+        c[9 + i] = pose[9 + i] / p.canonical().load_newtons;  // canonical tensions: in units of |load|
     }
     return c;
 }

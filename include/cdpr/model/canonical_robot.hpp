@@ -30,7 +30,11 @@ struct CanonicalRobot {
     std::array<Vec3, 3> a;
     Vec3 d2, d3;
     double alpha = 0, beta = 0, gamma = 0;
-    double load = 0;                // Q = |load|, acting along +z
+    // The canonical problem is in units of the load: the load is 1, acting along +z, and the
+    // tensions are tau / |load| (load_newtons), so a robot costs the same whatever its load's
+    // unit or size (a load scaled by 2^k gives exactly the same search).
+    double load = 1.0;
+    double load_newtons = 0;        // |load| in the input's units (the canonical force unit)
     std::array<double, 3> rho{};
 
     ExactConstants exact;  // alpha, beta, gamma above are their midpoints
