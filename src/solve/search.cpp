@@ -33,6 +33,14 @@ double Search::size_of(const Box& box) const {
     return s;
 }
 
+// Variable k still needs splitting: at least epsilon wide, wider than 16 ulps of its magnitude
+// (so any epsilon > 0 ends the search: a variable stops at the resolution of doubles, within
+// about 50 halvings of any range), and splittable at all.
+bool Search::worth_splitting(const Box& box, std::size_t k) const {
+    const Interval& v = box[k];
+    return v.width() >= options_.epsilon && v.width() > 0x1p-48 * v.mag() && box.splittable(k);
+}
+
 // The loose outer fixpoint: filter, HC4, Newton, repeated while the box shrinks below
 // fixpoint_ratio of its size. False when the box holds no solution.
 bool Search::contract(Box& box, SearchStats& stats, bool& unique) {
@@ -112,7 +120,11 @@ Search::Fate Search::process(Box& box, SolutionSet& found, SearchStats& stats) {
         found.add(certify(box, stats));
         return Fate::Solved;
     }
-    if (box.max_width() < options_.epsilon) {
+    // Every variable below epsilon or at the resolution of doubles (epsilon below a few ulps of
+    // the coordinates): the box is as small as it gets, a solution (certified or uncertain).
+    bool small = true;
+    for (std::size_t i = 0; i < box.size() && small; ++i) small = !worth_splitting(box, i);
+    if (small) {
         // HC4 can shrink a box around a regular root to a few ulps, too thin for K(X) ⊂ int X to
         // show; try the test on slightly inflated copies (epsilon-inflation) before giving up.
         for (const double scale : {1e-9, 1e-6, 1e-3}) {
@@ -159,8 +171,11 @@ SearchResult Search::run(const Box& start, std::uint64_t bisection_budget) {
         stack.pop_back();
         if (process(box, found, result.stats) != Fate::Split) continue;
         const Interval* J = newton_.last_jacobian_valid() ? newton_.last_jacobian() : nullptr;
-        const std::size_t k = choose_bisection_variable(options_.bisector, box, J, m,
-                                                        static_cast<std::size_t>(system_->split_first), options_.epsilon);
+        std::size_t k = choose_bisection_variable(options_.bisector, box, J, m,
+                                                  static_cast<std::size_t>(system_->split_first), options_.epsilon);
+        if (!worth_splitting(box, k))  // the rule's choice is done: the widest one that is not
+            for (std::size_t i = 0; i < box.size(); ++i)
+                if (worth_splitting(box, i) && (!worth_splitting(box, k) || box[i].width() > box[k].width())) k = i;
         auto [lower, upper] = box.bisect(k);
         ++result.stats.bisections;
         stack.push_back(upper);

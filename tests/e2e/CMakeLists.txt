@@ -35,6 +35,10 @@ foreach(_b tension domain)
            $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR}/scripts/mpirun-cdpr ${_e2e}/data/boundary_${_b}.yaml
            ${_e2e}/expected_boundary_${_b}.txt R1 R2 R3)
 endforeach()
+# Epsilon below the resolution of doubles: the search still ends (R1, R2, R3).
+add_test(NAME "e2e: epsilon 1e-15 ends" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_tiny_epsilon.py $<TARGET_FILE:cdpr-dgp>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties("e2e: epsilon 1e-15 ends" PROPERTIES TIMEOUT 600)
 # 20 robots of the population benchmark: known equilibria found, independent check, R1 = R2 = R3.
 add_test(NAME "e2e: robot population subset" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_population.py
          $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})

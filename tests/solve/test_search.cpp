@@ -174,3 +174,23 @@ TEST_CASE("a host's floating-point state (DAZ, upward rounding) changes nothing 
     CHECK(hosted.stats.boxes == plain.stats.boxes);
 }
 #endif
+
+TEST_CASE("the search ends for any epsilon > 0, at the resolution of doubles", "[solve]") {
+    solve::SearchOptions tiny;
+    tiny.epsilon = 1e-300;
+    // Regular roots: certified as usual.
+    const solve::System regular = circle_hyperbola();
+    const auto r = solve::Search(regular, tiny).run(regular.domain);
+    REQUIRE(r.residual.empty());
+    CHECK(r.solutions.size() == 4);
+    // A double root (x^2 = 0, y = x) cannot be certified: boxes stop at 16 ulps (around 0, where
+    // ulps are tiny, at about 2^-1022), become uncertain, and the run ends.
+    const solve::System singular = two_unknowns(1.0, [](auto x, auto y) { return std::vector<expr::Expr>{sqr(x), y - x}; });
+    const auto s = solve::Search(singular, tiny).run(singular.domain);
+    REQUIRE(s.residual.empty());
+    REQUIRE_FALSE(s.solutions.empty());
+    for (const auto& sol : s.solutions) {
+        CHECK(sol.status == solve::SolutionStatus::Uncertain);
+        CHECK(sol.enclosure.contains(std::vector<double>{0.0, 0.0}));
+    }
+}

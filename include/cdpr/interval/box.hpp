@@ -59,6 +59,12 @@ public:
             if (intersect(v_[i], other[i]).is_empty()) return false;
         return true;
     }
+    // Whether variable k can be split: its midpoint lies strictly inside (not so for an
+    // interval a few ulps wide, or one with an infinite bound the midpoint rounds to).
+    bool splittable(std::size_t k) const {
+        const double m = v_[k].mid();
+        return v_[k].lo() < m && m < v_[k].hi() && std::isfinite(m);
+    }
     // Splits variable k at its midpoint: {lower half, upper half}, sharing the midpoint.
     std::pair<Box, Box> bisect(std::size_t k) const {
         std::pair<Box, Box> halves{*this, *this};

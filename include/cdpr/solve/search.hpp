@@ -38,6 +38,7 @@ private:
     bool contract(interval::Box& box, SearchStats& stats, bool& unique);
     Solution certify(const interval::Box& box, SearchStats& stats);
     double size_of(const interval::Box& box) const;
+    bool worth_splitting(const interval::Box& box, std::size_t k) const;
 
     const System* system_;
     SearchOptions options_;
