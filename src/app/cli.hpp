@@ -20,6 +20,7 @@ enum class Command { Help, Version, Solve, Check };
 
 struct CliArgs {
     Command command = Command::Help;
+    std::string program = "cdpr-dgp";             // argv[0], for the resume command it prints
     std::filesystem::path config;
     std::optional<std::filesystem::path> out;  // solve: default results/<config name>/
     bool quiet = false;

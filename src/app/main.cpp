@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
     }
     const bool root = !world || world->rank() == 0;
     try {
-        const app::CliArgs args = app::parse_args(std::vector<std::string>(argv + 1, argv + argc));
+        app::CliArgs args = app::parse_args(std::vector<std::string>(argv + 1, argv + argc));
+        if (argc > 0) args.program = argv[0];
         if (args.command == app::Command::Solve) return app::run_solve(args, world ? &*world : nullptr);
         if (!root) return app::kComplete;  // help, version and check print once, from rank 0
         switch (args.command) {

@@ -3,6 +3,7 @@
 // the master and the others workers), saving checkpoints on the way, map the solutions back to
 // the input frame, and write the output folder in one go.
 #include <chrono>
+#include <cstdlib>
 #include <optional>
 #include <iostream>
 
@@ -59,6 +60,33 @@ std::vector<solve::DriveState> resumed_states(const fs::path& file, const io::Co
         throw io::ConfigError("--resume: " + file.string() + ": the checkpoint holds " + std::to_string(c.states.size()) +
                               " instances, the config " + std::to_string(config.lengths.size()));
     return std::move(c.states);
+}
+
+// A shell word: quoted when it holds anything but safe characters.
+std::string shell_word(const std::string& w) {
+    if (!w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=./:@%,") ==
+                          std::string::npos)
+        return w;
+    std::string q = "'";
+    for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+// The command that continues this run into the same folder: the launcher line it was started
+// with (scripts/mpirun-cdpr passes it in CDPR_LAUNCHER), else mpirun -np K, else the binary; then
+// this run's own options with --out and --resume.
+std::string resume_command(const CliArgs& args, int ranks, const fs::path& out, const fs::path& checkpoint) {
+    std::string cmd;
+    const char* launcher = std::getenv("CDPR_LAUNCHER");
+    if (ranks > 1 && launcher && *launcher) cmd = launcher;
+    else cmd = (ranks > 1 ? "mpirun -np " + std::to_string(ranks) + " " : std::string()) + shell_word(args.program);
+    cmd += " solve " + shell_word(args.config.string()) + " --out " + shell_word(out.string()) + " --resume " +
+           shell_word(checkpoint.string());
+    if (args.formulation) cmd += std::string(" --formulation ") + model::to_string(*args.formulation);
+    if (args.bisections_per_job) cmd += " --bisections-per-job " + std::to_string(*args.bisections_per_job);
+    if (args.trace) cmd += " --trace";
+    if (args.quiet) cmd += " --quiet";
+    return cmd;
 }
 
 const char* status_name(solve::StopReason r) {
@@ -255,13 +283,13 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         if (result.stopped_by == solve::StopReason::MaxTime || result.stopped_by == solve::StopReason::MaxBoxes)
             std::cout << "INCOMPLETE: stopped by solver." << summary.stopped_by << " with " << summary.pending_boxes
                       << " boxes unexplored (listed in " << (shown_dir / "pending.csv").string()
-                      << "); solutions may be missing; go on with --resume " << checkpoint_path.string() << '\n';
+                      << "); solutions may be missing; go on with: "
+                      << resume_command(args, ranks, shown_dir, checkpoint_path) << '\n';
     }
     if (result.stopped_by == solve::StopReason::Interrupted) {
         std::cerr << "cdpr-dgp: interrupted by " << summary.stopped_by << " with " << summary.pending_boxes
-                  << " boxes unexplored; checkpoint written to " << checkpoint_path.string() << "; resume with: "
-                  << (ranks > 1 ? "mpirun ... " : "") << "cdpr-dgp solve " << config.path.string()
-                  << " --resume " << checkpoint_path.string() << '\n';
+                  << " boxes unexplored; checkpoint written to " << checkpoint_path.string()
+                  << "; resume with: " << resume_command(args, ranks, shown_dir, checkpoint_path) << '\n';
         return kInterrupted;
     }
     return result.complete() ? kComplete : kLimit;

@@ -159,6 +159,10 @@ def main():
                 failures.append(f"{what}: exit status {rc}, expected 4; stderr {err.strip()!r}")
             if f"--resume {ckpt}" not in err or f"interrupted by {sig.name}" not in err:
                 failures.append(f"{what}: the message does not name the signal and the resume command: {err.strip()!r}")
+            # The printed command continues this run into the same folder: its --out, the launcher.
+            printed = err.split("resume with: ", 1)[-1].splitlines()[0] if "resume with: " in err else ""
+            if f"--out {out}" not in printed or not printed.startswith(" ".join(cmd) + " solve "):
+                failures.append(f"{what}: the resume command {printed!r} does not continue into {out} with {cmd}")
             if not os.path.exists(os.path.join(cwd, out, "summary.json")):
                 failures.append(f"{what}: no summary.json; stderr {err.strip()!r}")
                 continue
