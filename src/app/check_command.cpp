@@ -47,7 +47,7 @@ std::string describe(const io::Config& c, const model::DgpProblem& problem) {
 }
 
 int run_check(const CliArgs& args) {
-    io::Config config = io::load_config(args.config);
+    io::Config config = io::load_config(args.config, args.overrides);
     if (args.formulation) config.spec.formulation = *args.formulation;
     const std::vector<model::DgpProblem> problems = make_problems(config);
     std::cout << args.config.string() << ": ok\n" << describe(config, problems[0]) << '\n';

@@ -10,9 +10,10 @@ found by interval branch-and-contract, each enclosed in a small box and certifie
 
 Usage:
   cdpr-dgp solve CONFIG.yaml [--out DIR] [--quiet] [--formulation F] [--bisections-per-job N]
-                 [--resume FILE] [--trace]
+                 [--resume FILE] [--trace] [--set KEY=VALUE ...] [--epsilon X] [--max-time S]
+                 [--max-boxes N] [--tension-max T]
   mpirun -np K cdpr-dgp solve CONFIG.yaml ...   (rank 0: master, ranks 1..K-1: workers)
-  cdpr-dgp check CONFIG.yaml [--formulation F]
+  cdpr-dgp check CONFIG.yaml [--formulation F] [--set KEY=VALUE ...] [--epsilon X] ...
   cdpr-dgp --help | --version
 
 Commands:
@@ -41,6 +42,12 @@ Options:
                       from the whole domain; the result is that of an uninterrupted run. The
                       config must describe the same problem (limits, parallel and checkpoint
                       settings may differ).
+  --set KEY=VALUE     Set a config key as if the file said so (validated the same way, recorded
+                      in summary.json's config), e.g. --set solver.epsilon=1e-6 or
+                      --set 'search.domain={x3: [4, 20]}'; may be repeated, the last one wins.
+  --epsilon X, --max-time S, --max-boxes N, --tension-max T
+                      Short for --set solver.epsilon=X, solver.max_time=S, solver.max_boxes=N,
+                      search.tension_max=T.
   --trace             solve under mpirun: record every job (worker, times, boxes, message sizes) in
                       DIR/trace.csv, for scripts/trace-model (sets parallel.trace).
   -h, --help          Show this help and exit.
@@ -63,6 +70,18 @@ The config keys are documented in README.md ("Configuration"); configs/example1.
 configs/example2.yaml are the two examples of the paper.
 )";
 }
+
+namespace {
+// The options that set one config key: --epsilon X is --set solver.epsilon=X.
+const char* shortcut_key(const std::string& option) {
+    const std::string name = option.substr(0, option.find('='));
+    if (name == "--epsilon") return "solver.epsilon";
+    if (name == "--max-time") return "solver.max_time";
+    if (name == "--max-boxes") return "solver.max_boxes";
+    if (name == "--tension-max") return "search.tension_max";
+    return nullptr;
+}
+}  // namespace
 
 CliArgs parse_args(const std::vector<std::string>& args) {
     CliArgs a;
@@ -99,9 +118,25 @@ CliArgs parse_args(const std::vector<std::string>& args) {
             if (s.size() > 14 && s[13] == '=') v = s.substr(14);
             else if (i + 1 < args.size()) v = args[++i];
             model::Formulation f;
+            if (v.size() == 2 && v[0] == 'r') v[0] = 'R';  // r2 as R2 on the command line
             if (!model::parse_formulation(v, f))
-                throw UsageError("--formulation needs R1, R2 or R3, got '" + v + "'");
+                throw UsageError("--formulation needs R1, R2 or R3 (r1, r2, r3 also do), got '" + v + "'");
             a.formulation = f;
+        } else if (s == "--set" || s.rfind("--set=", 0) == 0) {
+            std::string v;
+            if (s.size() > 6 && s[5] == '=') v = s.substr(6);
+            else if (i + 1 < args.size()) v = args[++i];
+            const std::size_t eq = v.find('=');
+            if (eq == std::string::npos || eq == 0)
+                throw UsageError("--set needs KEY=VALUE, e.g. --set solver.epsilon=1e-6, got '" + v + "'");
+            a.overrides.push_back({v.substr(0, eq), v.substr(eq + 1)});
+        } else if (const char* key = shortcut_key(s)) {
+            const std::size_t eq = s.find('=');
+            std::string v;
+            if (eq != std::string::npos) v = s.substr(eq + 1);
+            else if (i + 1 < args.size()) v = args[++i];
+            else throw UsageError(s + " needs a value");
+            a.overrides.push_back({key, v});
         } else if (s == "--bisections-per-job" || s.rfind("--bisections-per-job=", 0) == 0) {
             std::string v;
             if (s.size() > 20 && s[20] == '=') v = s.substr(21);

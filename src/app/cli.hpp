@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cdpr/io/config.hpp"
 #include "cdpr/model/formulation.hpp"
 
 namespace cdpr::app {
@@ -28,6 +29,9 @@ struct CliArgs {
     std::optional<std::filesystem::path> resume;      // solve: go on from this checkpoint
     bool trace = false;                               // solve: write trace.csv (sets parallel.trace)
     std::optional<model::Formulation> formulation;    // overrides solver.formulation
+    // --set KEY=VALUE and its short forms (--epsilon, --max-time, --max-boxes, --tension-max),
+    // in the order given: config keys replaced before validation (io::load_config).
+    std::vector<io::Override> overrides;
 };
 
 // Throws UsageError on a bad command line.

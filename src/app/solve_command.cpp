@@ -83,6 +83,7 @@ std::string resume_command(const CliArgs& args, int ranks, const fs::path& out, 
     cmd += " solve " + shell_word(args.config.string()) + " --out " + shell_word(out.string()) + " --resume " +
            shell_word(checkpoint.string());
     if (args.formulation) cmd += std::string(" --formulation ") + model::to_string(*args.formulation);
+    for (const io::Override& o : args.overrides) cmd += " --set " + shell_word(o.key + "=" + o.value);
     if (args.bisections_per_job) cmd += " --bisections-per-job " + std::to_string(*args.bisections_per_job);
     if (args.trace) cmd += " --trace";
     if (args.quiet) cmd += " --quiet";
@@ -122,7 +123,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     int status = kComplete;
     std::string error;
     try {
-        loaded.emplace(io::load_config(args.config));
+        loaded.emplace(io::load_config(args.config, args.overrides));
         if (args.formulation) loaded->spec.formulation = *args.formulation;
         problems = make_problems(*loaded);
         shown_dir = args.out ? *args.out : fs::path("results") / (loaded->name.empty() ? "run" : loaded->name);

@@ -260,12 +260,79 @@ std::string Config::locate(const std::string& message) const {
     return file + ":" + std::to_string(lines.at(best)) + ": " + message;
 }
 
-Config load_config(const fs::path& file) {
+namespace {
+
+Config load_validated(Config& c, const YAML::Node& root, const std::string& name);
+
+// Puts each override into the document, creating the maps on its path.
+void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides, const std::string& name) {
+    for (const Override& o : overrides) {
+        const std::string where = "--set " + o.key + "=" + o.value;
+        std::vector<std::string> path;
+        for (std::size_t start = 0;;) {
+            const std::size_t dot = o.key.find('.', start);
+            path.push_back(o.key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+            if (dot == std::string::npos) break;
+            start = dot + 1;
+        }
+        for (const std::string& part : path)
+            if (part.empty()) throw ConfigError(where + ": the key needs the form section.key, e.g. solver.epsilon");
+        YAML::Node value;
+        try {
+            value = YAML::Load(o.value);
+        } catch (const YAML::Exception& e) {
+            throw ConfigError(where + ": the value is not valid YAML: " + e.msg);
+        }
+        if (!root.IsMap()) throw ConfigError(name + ":1: top level: expected a map, so " + where + " cannot apply");
+        std::vector<YAML::Node> chain{root};
+        for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+            YAML::Node next = chain.back()[path[k]];
+            if (!next.IsDefined() || next.IsNull()) {
+                chain.back()[path[k]] = YAML::Node(YAML::NodeType::Map);
+                next = chain.back()[path[k]];
+            } else if (!next.IsMap()) {
+                throw ConfigError(where + ": " + path[k] + " is not a section (a map) in " + name);
+            }
+            chain.push_back(next);
+        }
+        chain.back()[path.back()] = value;
+    }
+}
+
+// An error about an overridden key names the override, not a line of the file.
+ConfigError located(const ConfigError& e, const std::vector<Override>& overrides, const std::string& name) {
+    const std::string m = e.what();
+    const std::size_t colon = m.find(": ", name.size());
+    if (m.compare(0, name.size(), name) != 0 || colon == std::string::npos) return e;
+    const std::string rest = m.substr(colon + 2);
+    for (auto it = overrides.rbegin(); it != overrides.rend(); ++it)
+        if (rest.compare(0, it->key.size(), it->key) == 0 &&
+            (rest.size() == it->key.size() || rest[it->key.size()] == ':' || rest[it->key.size()] == '.' ||
+             rest[it->key.size()] == '['))
+            return ConfigError("--set " + it->key + "=" + it->value + ": " + rest);
+    return e;
+}
+
+}  // namespace
+
+Config load_config(const fs::path& file, const std::vector<Override>& overrides) {
     Config c;
     c.path = file;
     c.name = file.stem().string();
     const std::string name = file.string();
-    const YAML::Node root = parse(read_file(file), name);
+    YAML::Node root = parse(read_file(file), name);
+    apply_overrides(root, overrides, name);
+    try {
+        return load_validated(c, root, name);
+    } catch (const ConfigError& e) {
+        throw located(e, overrides, name);
+    }
+}
+
+namespace {
+
+// The checks and the reading of every section, on the document with its overrides.
+Config load_validated(Config& c, const YAML::Node& root, const std::string& name) {
 
     const YamlField top(root, name, &c.lines);
     top.expect_map(kTopKeys);
@@ -290,6 +357,8 @@ Config load_config(const fs::path& file) {
     c.as_read = detail::yaml_to_json(root);
     return c;
 }
+
+}  // namespace
 
 }  // namespace cdpr::io
 

@@ -56,6 +56,12 @@ def main():
                      f"typo.yaml:{typo_line}: cables.lenghts: unknown key (did you mean 'lengths'?)")
         expect_error(binary, cwd, ["solve", "typo.yaml"], f"typo.yaml:{typo_line}: cables.lenghts")
         expect_error(binary, cwd, ["solve", "typo.yaml", "--out", "out"], "cables.lenghts")
+        expect_error(binary, cwd, ["solve", example, "--set", "solver.epsilon=0", "--out", "out"],
+                     "--set solver.epsilon=0: solver.epsilon: must be > 0")
+        expect_error(binary, cwd, ["solve", example, "--epsilon", "-1"], "--set solver.epsilon=-1")
+        expect_error(binary, cwd, ["check", example, "--tension-max", "many"], "--set search.tension_max=many")
+        expect_error(binary, cwd, ["solve", example, "--set", "solver.epsilon"], "--set needs KEY=VALUE")
+        expect_error(binary, cwd, ["solve", example, "--formulation", "R4"], "R1, R2 or R3 (r1, r2, r3 also do)")
         expect_error(binary, cwd, ["check", "unreachable.yaml"], "search.domain.x1")
         expect_error(binary, cwd, ["solve", "unreachable.yaml"], "search.domain.x1")
         expect_error(binary, cwd, ["check", "syntax.yaml"], "syntax.yaml:2: YAML syntax error")
@@ -67,7 +73,7 @@ def main():
         expect_error(binary, cwd, ["sovle", "a.yaml"], "unknown command 'sovle'")
         expect_error(binary, cwd, ["check", example, "--frobnicate"], "unknown option '--frobnicate'")
         expect_error(binary, cwd, [], "no command given")
-        expect_error(binary, cwd, ["solve", example, "--formulation", "R4"], "--formulation needs R1, R2 or R3, got 'R4'")
+        expect_error(binary, cwd, ["solve", example, "--formulation", "R4"], "--formulation needs R1, R2 or R3 (r1, r2, r3 also do), got 'R4'")
         expect_error(binary, cwd, ["check", "r3_names.yaml"], "unknown equation '15' for formulation R1")
         with open(os.path.join(cwd, "precious", "notes.txt"), encoding="utf-8") as f:
             if f.read() != "keep me\n":

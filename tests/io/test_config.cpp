@@ -397,3 +397,47 @@ TEST_CASE("a batch of cable lengths loads as a list or a grid", "[io][config]") 
     CHECK_FALSE(single.batch);
     CHECK(single.lengths.size() == 1);
 }
+
+TEST_CASE("command-line overrides (--set) replace or add keys before validation and name themselves in errors", "[io][config]") {
+    const TempDir dir;
+    // Only robot and cables: solver and search are created by the overrides.
+    const std::vector<std::string> minimal(kValid.begin(), kValid.begin() + 7);
+    const fs::path p = dir.write("min.yaml", joined(minimal));
+    using cdpr::io::Override;
+    const Config c = load_config(p, {{"solver.epsilon", "1e-6"}, {"search.tension_max", "40"},
+                                     {"search.domain", "{x3: [4, 20]}"}, {"solver.formulation", "R3"},
+                                     {"solver.epsilon", "2e-6"}});  // the last one wins
+    CHECK(c.options.epsilon == 2e-6);
+    REQUIRE(c.spec.tension_max);
+    CHECK(*c.spec.tension_max == 40.0);
+    REQUIRE(c.spec.domain[6]);
+    CHECK(c.spec.domain[6]->lo() == 4.0);
+    CHECK(c.spec.formulation == cdpr::model::Formulation::R3);
+    CHECK(c.as_read["solver"]["epsilon"] == 2e-6);  // recorded as read
+    CHECK(c.as_read["search"]["tension_max"] == 40);
+    const Config same = load_config(p);
+    CHECK(same.options.epsilon == 1e-3);
+
+    auto error = [&](const std::vector<Override>& o) -> std::string {
+        try {
+            load_config(p, o);
+        } catch (const ConfigError& e) {
+            return e.what();
+        }
+        FAIL("no error");
+        return "";
+    };
+    CHECK(error({{"solver.epsilon", "-1"}}) == "--set solver.epsilon=-1: solver.epsilon: must be > 0, got '-1'");
+    CHECK(error({{"solver.epsilom", "1"}}).rfind("--set solver.epsilom=1: solver.epsilom: unknown key (did you mean 'epsilon'?)", 0) == 0);
+    CHECK(error({{"robot.load.x", "1"}}).rfind("--set robot.load.x=1: load is not a section", 0) == 0);
+    CHECK(error({{"solver..epsilon", "1"}}).rfind("--set solver..epsilon=1: the key needs the form", 0) == 0);
+    CHECK(error({{"solver.epsilon", "[1, "}}).rfind("--set solver.epsilon=[1, : the value is not valid YAML", 0) == 0);
+    // An error elsewhere in the file still names its line.
+    const fs::path bad = dir.write("bad.yaml", variant(7, "  lengths: [7.5, -1, 9.5]"));
+    try {
+        load_config(bad, {{"solver.epsilon", "1e-6"}});
+        FAIL("no error");
+    } catch (const ConfigError& e) {
+        CHECK(std::string(e.what()).rfind(bad.string() + ":7: cables.lengths", 0) == 0);
+    }
+}

@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -50,9 +51,17 @@ struct Config {
     model::ProblemSpec instance(std::size_t k) const;
 };
 
+// A value given on the command line for a key of the file (`--set solver.epsilon=1e-6`): the
+// key path, dot-separated, and the value as YAML text (a number, a word, a flow list or map).
+struct Override {
+    std::string key, value;
+};
+
 // Throws ConfigError (missing or unreadable file, YAML syntax, unknown keys, wrong types or
-// values, degenerate geometry).
-Config load_config(const std::filesystem::path& file);
+// values, degenerate geometry). `overrides` replace or add keys of the file before it is
+// validated, in order, exactly as if they were written there; an error in one names it
+// (`--set KEY=VALUE: ...`). They are part of the config as read (summary.json "config").
+Config load_config(const std::filesystem::path& file, const std::vector<Override>& overrides = {});
 
 // What defines the problem and the search, as read (keys sorted): the config without the keys
 // that change only how or how long it runs (parallel, checkpoint, solver.max_time,
