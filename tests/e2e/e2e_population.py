@@ -2,9 +2,9 @@
 """End-to-end: a subset of the robot population benchmark (scripts/population) as a check. On 20
 random robots (seed 1000, tension_max 10 |load|) every complete run of R1, R2 and R3 must hold the
 robot's known equilibrium, every certified solution must pass the independent equilibrium check,
-and where all three formulations completed they must return the same set. R2 and R3 must complete
-every robot within the cap; R1 is capped at 5 s (it does not finish every robot; that is measured
-by the benchmark, not asserted here).
+and where all three formulations completed they must return the same set. Every run must complete
+within its cap of 30 s (about 15 times the slowest of these runs here, room for sanitizers and a
+loaded machine).
 
 Usage: e2e_population.py CDPR_DGP SOURCE_DIR
 """
@@ -23,7 +23,7 @@ def main():
     failures = []
     with tempfile.TemporaryDirectory() as tmp:
         r = subprocess.run([sys.executable, os.path.join(source, "scripts", "population"), "--count", "20", "--seed", "1000",
-                            "--tensions", "10", "--cap", "5", "--jobs", "2", "--check", "--binary", binary, "--out", tmp],
+                            "--tensions", "10", "--cap", "30", "--jobs", "2", "--check", "--binary", binary, "--out", tmp],
                            capture_output=True, text=True, timeout=1200)
         print(r.stdout)
         if r.returncode != 0:
@@ -34,8 +34,8 @@ def main():
             failures.append(f"{len(rows)} runs, expected 20 robots x 3 formulations")
         for row in rows:
             what = f"robot {row['robot']} {row['formulation']}"
-            if row["formulation"] in ("R2", "R3") and row["status"] != "complete":
-                failures.append(f"{what}: {row['status']} within 5 s")
+            if row["status"] != "complete":
+                failures.append(f"{what}: {row['status']} within 30 s")
             if row["status"] == "complete" and row["known_found"] != "1":
                 failures.append(f"{what}: the known equilibrium is missing")
             if row.get("check_failures") not in ("0", None, ""):
