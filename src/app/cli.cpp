@@ -20,16 +20,17 @@ Commands:
   solve CONFIG.yaml   Solve the problem the config describes. Prints the solutions as a table
                       and writes DIR/solutions.csv and DIR/summary.json (a batch of instances,
                       cables.batch: also DIR/instances.csv; DIR/pending.csv when a limit or a
-                      signal stopped the search). The folder is written in full or not at all;
-                      an earlier run's folder is replaced. Saves its state to a checkpoint
+                      signal stopped the search). Each file appears whole; a rerun replaces
+                      these files and keeps any other; one run at a time per folder (DIR.lock).
+                      Saves its state to a checkpoint
                       file (DIR.checkpoint, or checkpoint.file) every checkpoint.interval
                       seconds (default 60) and at the end.
   check CONFIG.yaml   Validate the config only; prints "CONFIG: ok" and what it describes.
 
 Options:
   -o, --out DIR       Output folder of solve (default: results/<config file name without .yaml>/).
-                      An existing DIR is replaced only if it holds an earlier run's summary.json
-                      or is empty.
+                      An existing DIR is used only if it holds an earlier run's summary.json or
+                      is empty.
   -q, --quiet         solve: print nothing but errors (no table, no progress line).
   --formulation F     The equation set to solve (overrides solver.formulation): R1 (pose and
                       tensions, 12 unknowns), R2 (tensions eliminated by Cramer's rule) or R3

@@ -35,6 +35,10 @@ foreach(_b tension domain)
            $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR}/scripts/mpirun-cdpr ${_e2e}/data/boundary_${_b}.yaml
            ${_e2e}/expected_boundary_${_b}.txt R1 R2 R3)
 endforeach()
+# Two runs into one folder, a killed run's lock, user files across a rerun, the umask.
+add_test(NAME "e2e: output folder: lock, user files, umask" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_output_folder.py
+         $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
+set_tests_properties("e2e: output folder: lock, user files, umask" PROPERTIES TIMEOUT 600)
 # Epsilon below the resolution of doubles: the search still ends (R1, R2, R3).
 add_test(NAME "e2e: epsilon 1e-15 ends" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_tiny_epsilon.py $<TARGET_FILE:cdpr-dgp>
          ${PROJECT_SOURCE_DIR})

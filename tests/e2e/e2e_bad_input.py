@@ -66,7 +66,7 @@ def main():
         expect_error(binary, cwd, ["solve", "unreachable.yaml"], "search.domain.x1")
         expect_error(binary, cwd, ["check", "syntax.yaml"], "syntax.yaml:2: YAML syntax error")
         expect_error(binary, cwd, ["check", "missing.yaml"], "missing.yaml: cannot read the config file")
-        expect_error(binary, cwd, ["solve", example, "--out", "precious"], "refusing to replace it")
+        expect_error(binary, cwd, ["solve", example, "--out", "precious"], "refusing to write into it")
         expect_error(binary, cwd, ["solve", example, "--out"], "--out needs a folder name")
         expect_error(binary, cwd, ["solve"], "solve needs a config file")
         expect_error(binary, cwd, ["check", "a.yaml", "b.yaml"], "takes one config file")

@@ -84,7 +84,7 @@ def main():
         expect_error(launch + ["solve", example, "--bisections-per-job", "0"], cwd, env, "--bisections-per-job needs", True)
         expect_error(launch + ["solve"], cwd, env, "solve needs a config file", True)
         # Found by rank 0 only once mpirun runs: mpirun's notes may follow our line.
-        expect_error(launch + ["solve", example, "--out", "precious"], cwd, env, "refusing to replace it", False)
+        expect_error(launch + ["solve", example, "--out", "precious"], cwd, env, "refusing to write into it", False)
         # A bare mpirun: every rank reads the config, rank 0 alone reports.
         mpirun = bare_mpirun(3) + [binary]
         expect_error(mpirun + ["solve", "typo.yaml", "--out", "out"], cwd, env, "cables.lenghts: unknown key", False)

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <iterator>
 #include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "cdpr/io/output_dir.hpp"
 
@@ -90,4 +92,76 @@ TEST_CASE("a folder that is not an earlier run's output is never replaced", "[io
     out.write("summary.json", [](std::ostream& o) { o << "{}\n"; });
     out.commit();
     CHECK(fs::exists(s.root / "empty" / "summary.json"));
+}
+
+TEST_CASE("a rerun replaces only the files a run writes and keeps the user's", "[io][output]") {
+    Scratch s;
+    const fs::path dir = s.root / "run";
+    {
+        OutputDir out(dir);
+        out.write("summary.json", [](std::ostream& o) { o << "first\n"; });
+        out.write("pending.csv", [](std::ostream& o) { o << "p\n"; });
+        out.commit();
+    }
+    fs::create_directories(dir / "poses");
+    std::ofstream(dir / "poses" / "pose1.png") << "png\n";
+    std::ofstream(dir / "notes.txt") << "mine\n";
+    {
+        OutputDir out(dir);
+        out.write("summary.json", [](std::ostream& o) { o << "second\n"; });
+        out.write("solutions.csv", [](std::ostream& o) { o << "s\n"; });
+        out.commit();
+    }
+    CHECK(read(dir / "summary.json") == "second\n");
+    CHECK(read(dir / "solutions.csv") == "s\n");
+    CHECK_FALSE(fs::exists(dir / "pending.csv"));  // the earlier run's, not written by this one
+    CHECK(read(dir / "notes.txt") == "mine\n");
+    CHECK(read(dir / "poses" / "pose1.png") == "png\n");
+    CHECK(s.entries() == 1);  // no temporary folder, no lock left
+}
+
+TEST_CASE("one run at a time writes into a folder: a second one is refused, naming the first", "[io][output]") {
+    Scratch s;
+    const fs::path dir = s.root / "run";
+    OutputDir first(dir);
+    CHECK(fs::exists(s.root / "run.lock"));
+    try {
+        OutputDir second(dir);
+        FAIL("the second run got the folder");
+    } catch (const OutputError& e) {
+        const std::string m = e.what();
+        CHECK(m.find("another cdpr-dgp run is writing into it") != std::string::npos);
+        CHECK(m.find("pid " + std::to_string(::getpid())) != std::string::npos);
+    }
+    first.write("summary.json", [](std::ostream& o) { o << "{}\n"; });
+    first.commit();
+    CHECK(read(dir / "summary.json") == "{}\n");
+}
+
+TEST_CASE("a lock left by a run that died is taken over", "[io][output]") {
+    Scratch s;
+    const fs::path dir = s.root / "run";
+    std::ofstream(s.root / "run.lock") << "pid 999999 on host elsewhere, since 2026-01-01T00:00:00Z\n";  // no flock held
+    OutputDir out(dir);
+    out.write("summary.json", [](std::ostream& o) { o << "{}\n"; });
+    out.commit();
+    CHECK(read(dir / "summary.json") == "{}\n");
+}
+
+TEST_CASE("output folders respect the umask", "[io][output]") {
+    Scratch s;
+    for (const mode_t mask : {mode_t(022), mode_t(077)}) {
+        const mode_t before = ::umask(mask);
+        const fs::path dir = s.root / ("run" + std::to_string(mask));
+        {
+            OutputDir out(dir);
+            out.write("summary.json", [](std::ostream& o) { o << "{}\n"; });
+            out.commit();
+        }
+        ::umask(before);
+        const auto perms = fs::status(dir).permissions();
+        INFO("umask " << std::oct << mask);
+        CHECK((perms & fs::perms::all) == (fs::perms(0777 & ~mask) & fs::perms::all));
+        CHECK((fs::status(dir / "summary.json").permissions() & fs::perms::all) == (fs::perms(0666 & ~mask) & fs::perms::all));
+    }
 }
