@@ -275,9 +275,18 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         else if (result.complete())
             std::cout << "No equilibrium: the whole domain was searched and holds no solution with tensions in [0, "
                       << first.tension_max() << "] N (this is a complete answer, not an error).\n";
-        char line[320];
-        std::snprintf(line, sizeof line, "%zu solution%s (%zu certified, %zu uncertain)%s in %.2f s, %llu boxes; written to %s",
-                      total, total == 1 ? "" : "s", summary.certified, summary.uncertain,
+        // Certified solutions are equilibria; an uncertain box may hold one, several or none.
+        std::string found;
+        if (summary.uncertain == 0)
+            found = std::to_string(total) + (total == 1 ? " solution" : " solutions") + " (all certified)";
+        else
+            found = "at least " + std::to_string(summary.certified) +
+                    (summary.certified == 1 ? " equilibrium: " : " equilibria: ") + std::to_string(summary.certified) +
+                    " certified, " + std::to_string(summary.uncertain) +
+                    (summary.uncertain == 1 ? " uncertain box that may hold more (or none)"
+                                            : " uncertain boxes that may hold more (or none)");
+        char line[512];
+        std::snprintf(line, sizeof line, "%s%s in %.2f s, %llu boxes; written to %s", found.c_str(),
                       config.batch ? (" over " + std::to_string(problems.size()) + " instances").c_str() : "",
                       summary.total_s, static_cast<unsigned long long>(summary.stats.boxes), shown_dir.string().c_str());
         std::cout << line << '\n';

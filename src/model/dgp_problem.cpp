@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 
 #include "cdpr/interval/fp_state.hpp"
@@ -184,9 +185,15 @@ std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) con
 
     // Stability (canonical frame: a rigid motion of the input one, it changes nothing), the
     // platform's orientation and G (input frame).
-    const StabilityAnalysis st = analyse_stability(robot_, s.point.data());
-    r.stability = st.status;
-    for (int k = 0; k < 3; ++k) r.eigenvalues[k] = st.eigenvalues[k] * Q;  // to N/m
+    // An uncertain box may hold several equilibria or none: its stability is undecided.
+    if (r.status == solve::SolutionStatus::Certified) {
+        const StabilityAnalysis st = analyse_stability(robot_, s.point.data());
+        r.stability = st.status;
+        for (int k = 0; k < 3; ++k) r.eigenvalues[k] = st.eigenvalues[k] * Q;  // to N/m
+    } else {
+        r.stability = Stability::Undecided;
+        r.eigenvalues.fill(std::numeric_limits<double>::quiet_NaN());
+    }
     std::array<Vec3, 3> b;
     for (int i = 0; i < 3; ++i) b[i] = Vec3(r.point[3 * i], r.point[3 * i + 1], r.point[3 * i + 2]);
     const Vec3 rpy = roll_pitch_yaw(platform_rotation(spec_.instance.robot.platform, b)) * kDegreesPerRadian;

@@ -35,6 +35,9 @@ foreach(_b tension domain)
            $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR}/scripts/mpirun-cdpr ${_e2e}/data/boundary_${_b}.yaml
            ${_e2e}/expected_boundary_${_b}.txt R1 R2 R3)
 endforeach()
+# An uncertain box: stability undecided, the final line a lower bound.
+add_test(NAME "e2e: uncertain boxes say what they are" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_uncertain.py
+         $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
 # Two runs into one folder, a killed run's lock, user files across a rerun, the umask.
 add_test(NAME "e2e: output folder: lock, user files, umask" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_output_folder.py
          $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})

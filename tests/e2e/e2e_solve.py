@@ -77,7 +77,7 @@ def main():
                       if len(l.split()) == 20 and l.split()[0].isdigit() and l.split()[1] in ("certified", "uncertain")]
         if len(table_rows) != n:
             fail(f"the terminal table has {len(table_rows)} rows, expected {n}")
-        if f"{n} solutions ({n} certified, 0 uncertain)" not in run.stdout:
+        if f"{n} solutions (all certified)" not in run.stdout:
             fail("no count line in the terminal output")
         check = subprocess.run([sys.executable, os.path.join(HERE, "check_solutions.py"),
                                 os.path.join(out, "solutions.csv"), expected], capture_output=True, text=True)
