@@ -25,7 +25,8 @@ Commands:
                       Saves its state to a checkpoint
                       file (DIR.checkpoint, or checkpoint.file) every checkpoint.interval
                       seconds (default 60) and at the end.
-  check CONFIG.yaml   Validate the config only; prints "CONFIG: ok" and what it describes.
+  check CONFIG.yaml   Validate the config only; prints "CONFIG: ok", what it describes, and the box
+                      it will search (in the config's frame, and in the canonical one).
 
 Options:
   -o, --out DIR       Output folder of solve (default: results/<config file name without .yaml>/).

@@ -34,7 +34,7 @@ const Instance& validated(const Instance& in) {
 // The axis-aligned box of the sphere of radius rho around a (Sec. 4.2).
 std::array<Interval, 3> sphere_box(const Vec3& a, double rho) {
     std::array<Interval, 3> b;
-    for (int k = 0; k < 3; ++k) b[k] = {interval::down(a(k) - rho), interval::up(a(k) + rho)};
+    for (int k = 0; k < 3; ++k) b[k] = {interval::tight_sub(a(k), rho).lo(), interval::tight_add(a(k), rho).hi()};
     return b;
 }
 

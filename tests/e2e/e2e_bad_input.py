@@ -80,8 +80,15 @@ def main():
                 failures.append("--out precious changed the folder")
 
         r = run(binary, ["check", example], cwd)
-        if r.returncode != 0 or not r.stdout.startswith(example + ": ok\n") or len(r.stdout.splitlines()) != 2:
+        if r.returncode != 0 or not r.stdout.startswith(example + ": ok\n") or len(r.stdout.splitlines()) != 4:
             failures.append(f"check on a good config: status {r.returncode}, stdout {r.stdout!r}")
+        # check shows the domain it will search, a tension's own bound included.
+        r = run(binary, ["check", example, "--set", "search.domain={tau1: [0, 100]}", "--tension-max", "40"], cwd)
+        lines = r.stdout.splitlines()
+        if (r.returncode != 0 or "tensions tau1 [0, 100], tau2 [0, 40], tau3 [0, 40] N" not in r.stdout or len(lines) != 4
+                or "tau1 [0, 100]" not in lines[2] or not lines[3].startswith("searched box (canonical frame")
+                or "x2 [0, 20]" not in lines[2]):
+            failures.append(f"check with a tension's own bound: status {r.returncode}, stdout {r.stdout!r}")
         r = run(binary, ["--help"], cwd)
         for word in ["solve", "check", "--out", "--quiet", "--formulation", "--help", "--version", "Exit status"]:
             if r.returncode != 0 or word not in r.stdout:
