@@ -10,7 +10,7 @@ found by interval branch-and-contract, each enclosed in a small box and certifie
 
 Usage:
   cdpr-dgp solve CONFIG.yaml [--out DIR] [--quiet] [--formulation F] [--bisections-per-job N]
-                 [--resume FILE] [--trace] [--set KEY=VALUE ...] [--epsilon X] [--max-time S]
+                 [--resume FILE] [--trace] [--wide] [--set KEY=VALUE ...] [--epsilon X] [--max-time S]
                  [--max-boxes N] [--tension-max T]
   mpirun -np K cdpr-dgp solve CONFIG.yaml ...   (rank 0: master, ranks 1..K-1: workers)
   cdpr-dgp check CONFIG.yaml [--formulation F] [--set KEY=VALUE ...] [--epsilon X] ...
@@ -33,6 +33,9 @@ Options:
                       An existing DIR is used only if it holds an earlier run's summary.json or
                       is empty.
   -q, --quiet         solve: print nothing but errors (no table, no progress line).
+  --wide              solve: print the table with every column (the 12 coordinates, width,
+                      residual, eigenvalues); by default it fits 100 columns (G, roll, pitch,
+                      yaw, tensions, stability; solutions.csv has everything).
   --formulation F     The equation set to solve (overrides solver.formulation): R1 (pose and
                       tensions, 12 unknowns), R2 (tensions eliminated by Cramer's rule) or R3
                       (minors of the equilibrium matrix), both 9 pose unknowns. All three give
@@ -105,6 +108,8 @@ CliArgs parse_args(const std::vector<std::string>& args) {
             a.quiet = true;
         } else if (s == "--trace") {
             a.trace = true;
+        } else if (s == "--wide") {
+            a.wide = true;
         } else if (s == "-o" || s == "--out") {
             if (i + 1 >= args.size()) throw UsageError(s + " needs a folder name");
             a.out = args[++i];
@@ -169,8 +174,8 @@ CliArgs parse_args(const std::vector<std::string>& args) {
     if (positional.size() > 2) throw UsageError(cmd + " takes one config file, got also '" + positional[2] + "'");
     a.config = positional[1];
     if (a.out && a.out->empty()) throw UsageError("--out needs a folder name");
-    if (a.command == Command::Check && (a.out || a.quiet || a.bisections_per_job || a.resume || a.trace))
-        throw UsageError(std::string(a.out ? "--out" : a.quiet ? "--quiet" : a.resume ? "--resume" : a.trace ? "--trace" : "--bisections-per-job") +
+    if (a.command == Command::Check && (a.out || a.quiet || a.bisections_per_job || a.resume || a.trace || a.wide))
+        throw UsageError(std::string(a.out ? "--out" : a.quiet ? "--quiet" : a.resume ? "--resume" : a.trace ? "--trace" : a.wide ? "--wide" : "--bisections-per-job") +
                          " is an option of solve, not of check");
     return a;
 }

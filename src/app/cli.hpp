@@ -25,6 +25,7 @@ struct CliArgs {
     std::filesystem::path config;
     std::optional<std::filesystem::path> out;  // solve: default results/<config name>/
     bool quiet = false;
+    bool wide = false;                                // solve: the table with every column
     std::optional<std::uint64_t> bisections_per_job;  // overrides parallel.bisections_per_job
     std::optional<std::filesystem::path> resume;      // solve: go on from this checkpoint
     bool trace = false;                               // solve: write trace.csv (sets parallel.trace)

@@ -86,6 +86,7 @@ std::string resume_command(const CliArgs& args, int ranks, const fs::path& out, 
     for (const io::Override& o : args.overrides) cmd += " --set " + shell_word(o.key + "=" + o.value);
     if (args.bisections_per_job) cmd += " --bisections-per-job " + std::to_string(*args.bisections_per_job);
     if (args.trace) cmd += " --trace";
+    if (args.wide) cmd += " --wide";
     if (args.quiet) cmd += " --quiet";
     return cmd;
 }
@@ -271,7 +272,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     const std::size_t total = summary.certified + summary.uncertain;
     if (!args.quiet) {
         if (config.batch) print_instance_table(std::cout, summary.instances);
-        else if (!solutions[0].empty()) print_solution_table(std::cout, solutions[0]);
+        else if (!solutions[0].empty()) print_solution_table(std::cout, solutions[0], args.wide);
         else if (result.complete())
             std::cout << "No equilibrium: the whole domain was searched and holds no solution with tensions in [0, "
                       << first.tension_max() << "] N (this is a complete answer, not an error).\n";

@@ -5,7 +5,28 @@
 
 namespace cdpr::app {
 
-void print_solution_table(std::ostream& out, const std::vector<model::ReportedSolution>& solutions) {
+namespace {
+
+// 99 columns: id, status, G (m), roll, pitch, yaw (degrees), the tensions (N) and the stability.
+void print_compact(std::ostream& out, const std::vector<model::ReportedSolution>& solutions) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%3s %-9s %8s %8s %8s %6s %6s %6s %8s %8s %8s  %s", "id", "status", "gx", "gy", "gz",
+                  "roll", "pitch", "yaw", "tau1", "tau2", "tau3", "stability");
+    out << buf << '\n';
+    for (std::size_t k = 0; k < solutions.size(); ++k) {
+        const model::ReportedSolution& s = solutions[k];
+        std::snprintf(buf, sizeof buf, "%3zu %-9s %8.3f %8.3f %8.3f %6.1f %6.1f %6.1f %8.4g %8.4g %8.4g  %s", k + 1,
+                      solve::to_string(s.status), s.center_of_mass(0), s.center_of_mass(1), s.center_of_mass(2),
+                      s.roll_pitch_yaw_deg[0], s.roll_pitch_yaw_deg[1], s.roll_pitch_yaw_deg[2], s.point[9], s.point[10],
+                      s.point[11], model::to_string(s.stability));
+        out << buf << (s.boundary.empty() ? "" : "  " + s.boundary) << '\n';
+    }
+}
+
+}  // namespace
+
+void print_solution_table(std::ostream& out, const std::vector<model::ReportedSolution>& solutions, bool wide) {
+    if (!wide) return print_compact(out, solutions);
     char buf[96];
     std::string line;
     std::snprintf(buf, sizeof buf, "%4s  %-9s", "id", "status");

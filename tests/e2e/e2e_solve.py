@@ -73,10 +73,13 @@ def main():
         files = sorted(os.listdir(out))
         if files != ["solutions.csv", "summary.json"]:
             fail(f"output files are {files}")
-        table_rows = [l for l in run.stdout.splitlines()
-                      if len(l.split()) == 20 and l.split()[0].isdigit() and l.split()[1] in ("certified", "uncertain")]
+        lines = run.stdout.splitlines()
+        table_rows = [l for l in lines
+                      if len(l.split()) == 12 and l.split()[0].isdigit() and l.split()[1] in ("certified", "uncertain")]
         if len(table_rows) != n:
             fail(f"the terminal table has {len(table_rows)} rows, expected {n}")
+        if max(len(l) for l in lines if not l.startswith("cdpr-dgp: solving") and " in " not in l) > 100:
+            fail("the terminal table is wider than 100 columns")
         if f"{n} solutions (all certified)" not in run.stdout:
             fail("no count line in the terminal output")
         check = subprocess.run([sys.executable, os.path.join(HERE, "check_solutions.py"),
