@@ -1,6 +1,6 @@
 #pragma once
 // The one-line progress report of a long solve, on stderr: overwritten in place (\r) on a
-// terminal, one line per report otherwise (logs stay readable).
+// terminal every second, one line per report every 10 s otherwise (logs stay readable).
 #include "cdpr/solve/serial_driver.hpp"
 
 namespace cdpr::app {
@@ -11,6 +11,8 @@ public:
     void report(const solve::Progress& p);
     // Ends the report (clears the line on a terminal). Called before printing results.
     void finish();
+    // Seconds between reports: 1 on a terminal, 10 in a log.
+    double interval_s() const { return tty_ ? 1.0 : 10.0; }
 
 private:
     bool enabled_;

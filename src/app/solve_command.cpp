@@ -195,6 +195,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     solve::DriveControl control;
     control.limits = config.limits;
     control.on_progress = [&](const solve::Progress& p) { progress.report(p); };
+    control.progress_interval_s = progress.interval_s();
     control.on_checkpoint = save;
     control.checkpoint_interval_s = config.checkpoint.interval_s;
     control.interrupted = [] { return interrupt_signal() != 0; };

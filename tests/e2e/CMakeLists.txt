@@ -35,6 +35,10 @@ foreach(_b tension domain)
            $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR}/scripts/mpirun-cdpr ${_e2e}/data/boundary_${_b}.yaml
            ${_e2e}/expected_boundary_${_b}.txt R1 R2 R3)
 endforeach()
+# The progress line of a run logged to a file: every 10 s.
+add_test(NAME "e2e: progress in a log every 10 s" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_progress_log.py
+         $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
+set_tests_properties("e2e: progress in a log every 10 s" PROPERTIES TIMEOUT 600)
 # An uncertain box: stability undecided, the final line a lower bound.
 add_test(NAME "e2e: uncertain boxes say what they are" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_uncertain.py
          $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
