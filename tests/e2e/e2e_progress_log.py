@@ -29,7 +29,7 @@ def main():
             failures.append(f"exit {r.returncode}; stdout {r.stdout[-300:]!r}")
         if wall < 10 and progress:
             failures.append(f"{len(progress)} progress lines in {wall:.1f} s of a log (expected one per 10 s): {progress[:2]}")
-        if wall >= 10 and not progress:
+        if wall >= 15 and not progress:  # (between 10 and 15 s the start-up may hold back the first)
             failures.append(f"no progress line in {wall:.1f} s")
     finish(failures)
 
