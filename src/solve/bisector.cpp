@@ -5,24 +5,21 @@
 namespace cdpr::solve {
 
 std::size_t choose_bisection_variable(Bisector rule, const interval::Box& box, const interval::Interval* J, int m,
-                                      std::size_t first, double epsilon) {
-    std::size_t n = box.size();
-    if (first > 0 && first < n) {
-        bool wide = false;
-        for (std::size_t j = 0; j < first; ++j) wide = wide || box[j].width() >= epsilon;
-        if (wide) n = first;
-    }
-    std::size_t widest = 0;
-    for (std::size_t j = 1; j < n; ++j)
-        if (box[j].width() > box[widest].width()) widest = j;
+                                      const bool* candidate) {
+    const std::size_t n = box.size();
+    auto allowed = [&](std::size_t j) { return candidate == nullptr || candidate[j]; };
+    std::size_t widest = n;
+    for (std::size_t j = 0; j < n; ++j)
+        if (allowed(j) && (widest == n || box[j].width() > box[widest].width())) widest = j;
+    if (widest == n) widest = box.widest();  // no candidate: the caller's contract is broken
     if (rule == Bisector::LargestFirst || J == nullptr) return widest;
     std::size_t best = widest;
     double best_smear = -1.0;
     for (std::size_t j = 0; j < n; ++j) {
         const double w = box[j].width();
-        if (w <= 0.0) continue;
+        if (!allowed(j) || w <= 0.0) continue;
         double s = 0.0;
-        for (int e = 0; e < m; ++e) s += J[e * box.size() + j].mag();
+        for (int e = 0; e < m; ++e) s += J[e * n + j].mag();
         s *= w;
         if (s > best_smear) {
             best_smear = s;

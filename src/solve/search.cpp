@@ -171,11 +171,18 @@ SearchResult Search::run(const Box& start, std::uint64_t bisection_budget) {
         stack.pop_back();
         if (process(box, found, result.stats) != Fate::Split) continue;
         const Interval* J = newton_.last_jacobian_valid() ? newton_.last_jacobian() : nullptr;
-        std::size_t k = choose_bisection_variable(options_.bisector, box, J, m,
-                                                  static_cast<std::size_t>(system_->split_first), options_.epsilon);
-        if (!worth_splitting(box, k))  // the rule's choice is done: the widest one that is not
-            for (std::size_t i = 0; i < box.size(); ++i)
-                if (worth_splitting(box, i) && (!worth_splitting(box, k) || box[i].width() > box[k].width())) k = i;
+        // The candidates: the variables worth splitting, among the first split_first ones while
+        // one of those is (System::split_first); process() left at least one.
+        bool candidate[interval::kMaxDim];
+        bool first_group = false;
+        const std::size_t first = static_cast<std::size_t>(system_->split_first);
+        for (std::size_t i = 0; i < box.size(); ++i) {
+            candidate[i] = worth_splitting(box, i);
+            first_group = first_group || (i < first && candidate[i]);
+        }
+        if (first_group)
+            for (std::size_t i = first; i < box.size(); ++i) candidate[i] = false;
+        const std::size_t k = choose_bisection_variable(options_.bisector, box, J, m, candidate);
         auto [lower, upper] = box.bisect(k);
         ++result.stats.bisections;
         stack.push_back(upper);

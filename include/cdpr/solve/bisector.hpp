@@ -7,9 +7,9 @@
 namespace cdpr::solve {
 
 // J: the interval Jacobian over the box (row-major, m rows), or nullptr when unavailable, in
-// which case Smear falls back to LargestFirst. Only variables [0, first) are candidates while one
-// of them is at least `epsilon` wide (first = 0: every variable; see System::split_first).
+// which case Smear falls back to LargestFirst. `candidate[j]`: whether variable j may be split
+// (nullptr: every one); at least one must be.
 std::size_t choose_bisection_variable(Bisector rule, const interval::Box& box, const interval::Interval* J, int m,
-                                      std::size_t first = 0, double epsilon = 0.0);
+                                      const bool* candidate = nullptr);
 
 }  // namespace cdpr::solve

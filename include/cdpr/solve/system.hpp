@@ -22,8 +22,8 @@ struct System {
     // Extra filter run with the contractors: narrows the box, false when it holds no solution.
     // Must keep every solution (sound). Called once per contraction round, so no per-node cost.
     std::function<bool(interval::Box&)> box_filter;
-    // Bisection splits the first `split_first` unknowns while one of them is at least epsilon
-    // wide, the others only after (R1: the pose before the tensions, which the pose determines
+    // Bisection splits the first `split_first` unknowns while one of them is still worth
+    // splitting (at least epsilon wide, above the resolution of doubles), the others only after (R1: the pose before the tensions, which the pose determines
     // through the box filter, so a generous tension bound costs no extra splits); 0: all alike.
     int split_first = 0;
 
