@@ -7,8 +7,8 @@
 
 #include "cdpr/interval/verified_solve3.hpp"
 #include "cdpr/model/input_frame_check.hpp"
-#include "cdpr/solve/serial_driver.hpp"
 #include "paper_examples.hpp"
+#include "solve_and_report.hpp"
 
 using namespace cdpr;
 using interval::Box;
@@ -18,14 +18,7 @@ namespace {
 
 // The reported solutions of a problem (R1, serial).
 std::vector<model::ReportedSolution> solve_and_report(const model::ProblemSpec& spec) {
-    const model::DgpProblem p(spec);
-    solve::SerialDriver driver(p.system(), {});
-    const auto r = driver.run();
-    REQUIRE(r.complete());
-    std::vector<model::ReportedSolution> out;
-    for (const auto& s : p.lift(r.solutions, {}))
-        if (auto rep = p.report(s)) out.push_back(*rep);
-    return out;
+    return test::solve_and_report(spec).solutions;
 }
 
 Box box_of(const model::ReportedSolution& s) {

@@ -4,28 +4,12 @@
 
 #include <cmath>
 
-#include "cdpr/solve/serial_driver.hpp"
 #include "paper_examples.hpp"
+#include "solve_and_report.hpp"
 
 using namespace cdpr;
 
 namespace {
-
-struct Solved {
-    std::uint64_t boxes = 0;
-    std::vector<model::ReportedSolution> solutions;
-};
-
-Solved solve_scaled(const model::ProblemSpec& spec) {
-    const model::DgpProblem p(spec);
-    solve::SerialDriver driver(p.system(), {});
-    const auto r = driver.run();
-    REQUIRE(r.complete());
-    Solved out{r.stats.boxes, {}};
-    for (const auto& s : p.lift(r.solutions, {}))
-        if (auto rep = p.report(s)) out.solutions.push_back(*rep);
-    return out;
-}
 
 model::ProblemSpec scaled(int which, double factor, double tension_max_per_load = 2.0) {
     auto spec = test::paper_example(which);
@@ -37,11 +21,11 @@ model::ProblemSpec scaled(int which, double factor, double tension_max_per_load 
 }  // namespace
 
 TEST_CASE("a load scaled by a power of 2 gives exactly the same search, tensions scaled", "[model][units]") {
-    const Solved plain = solve_scaled(scaled(2, 1.0));
+    const test::Reported plain = test::solve_and_report(scaled(2, 1.0));
     REQUIRE(plain.solutions.size() == 5);
     for (const double factor : {0x1p-4, 0x1p3, 0x1p10}) {
         INFO("load x " << factor);
-        const Solved s = solve_scaled(scaled(2, factor));
+        const test::Reported s = test::solve_and_report(scaled(2, factor));
         CHECK(s.boxes == plain.boxes);
         REQUIRE(s.solutions.size() == plain.solutions.size());
         for (std::size_t k = 0; k < s.solutions.size(); ++k) {
@@ -54,10 +38,10 @@ TEST_CASE("a load scaled by a power of 2 gives exactly the same search, tensions
 
 TEST_CASE("a load in newtons (x 9.81, x 1000) costs the same boxes to within 10 %", "[model][units]") {
     for (const int which : {1, 2}) {
-        const Solved plain = solve_scaled(scaled(which, 1.0));
+        const test::Reported plain = test::solve_and_report(scaled(which, 1.0));
         for (const double factor : {9.81, 1000.0}) {
             INFO("example " << which << ", load x " << factor);
-            const Solved s = solve_scaled(scaled(which, factor));
+            const test::Reported s = test::solve_and_report(scaled(which, factor));
             CHECK(std::fabs(double(s.boxes) - double(plain.boxes)) <= 0.1 * double(plain.boxes));
             REQUIRE(s.solutions.size() == plain.solutions.size());
             for (std::size_t k = 0; k < s.solutions.size(); ++k)
@@ -69,7 +53,7 @@ TEST_CASE("a load in newtons (x 9.81, x 1000) costs the same boxes to within 10 
 
 TEST_CASE("a generous tension bound (100 |load|) costs at most 1.5 x the boxes of 2 |load|", "[model][units]") {
     for (const int which : {1, 2}) {
-        const Solved tight = solve_scaled(scaled(which, 1.0, 2.0)), generous = solve_scaled(scaled(which, 1.0, 100.0));
+        const test::Reported tight = test::solve_and_report(scaled(which, 1.0, 2.0)), generous = test::solve_and_report(scaled(which, 1.0, 100.0));
         INFO("example " << which << ": " << tight.boxes << " vs " << generous.boxes << " boxes");
         CHECK(double(generous.boxes) <= 1.5 * double(tight.boxes));
         CHECK(generous.solutions.size() == tight.solutions.size());  // every tension is below 2 |load| here

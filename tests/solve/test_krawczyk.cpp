@@ -35,26 +35,32 @@ TEST_CASE("Krawczyk proves a regular root unique and never certifies a box with 
     CHECK(k.step(none, w) == solve::Krawczyk::Outcome::NoSolution);
 }
 
+namespace {
+// f(x) = A (x - p) + (x - p)^2 B componentwise, with the known root p (A row-major 3 x 3).
+expr::Tape quadratic_system(const double* p, const double* A, const double* B) {
+    expr::Graph g;
+    expr::Expr xs[3];
+    for (int i = 0; i < 3; ++i) xs[i] = expr::variable(g, i);
+    std::vector<expr::Expr> eqs;
+    for (int i = 0; i < 3; ++i) {
+        expr::Expr e = B[i] * sqr(xs[i] - p[i]);
+        for (int j = 0; j < 3; ++j) e = e + A[3 * i + j] * (xs[j] - p[j]);
+        eqs.push_back(e);
+    }
+    return expr::Tape(g, eqs, 3);
+}
+}  // namespace
+
 TEST_CASE("Newton steps keep every root of random quadratic systems", "[solve]") {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     int kept = 0;
     for (int trial = 0; trial < 2000; ++trial) {
-        // A known root p of f(x) = A (x - p) + (x - p)^2 B componentwise.
         double p[3], A[9], B[3];
         for (double& v : p) v = u(rng);
         for (double& v : A) v = u(rng);
         for (double& v : B) v = u(rng);
-        expr::Graph g;
-        expr::Expr xs[3];
-        for (int i = 0; i < 3; ++i) xs[i] = expr::variable(g, i);
-        std::vector<expr::Expr> eqs;
-        for (int i = 0; i < 3; ++i) {
-            expr::Expr e = B[i] * sqr(xs[i] - p[i]);
-            for (int j = 0; j < 3; ++j) e = e + A[3 * i + j] * (xs[j] - p[j]);
-            eqs.push_back(e);
-        }
-        const expr::Tape t(g, eqs, 3);
+        const expr::Tape t = quadratic_system(p, A, B);
         expr::Workspace w;
         t.prepare(w);
         solve::Krawczyk k(t);
@@ -153,7 +159,7 @@ TEST_CASE("Newton steps keep every root of systems scaled into the underflow ran
     const interval::ScopedFpState fp;
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    int kept = 0, steps = 0;
+    int kept = 0;
     for (int trial = 0; trial < 3000; ++trial) {
         // Even trials: equations scaled by 2^-1000 .. 2^-1020; odd ones: the unknowns (root and box).
         const double scale = std::ldexp(1.0, -1000 - trial % 21);
@@ -162,16 +168,7 @@ TEST_CASE("Newton steps keep every root of systems scaled into the underflow ran
         for (double& v : p) v = small_unknowns ? scale * u(rng) : u(rng);
         for (double& v : A) v = small_unknowns ? u(rng) : scale * u(rng);
         for (double& v : B) v = small_unknowns ? u(rng) / scale : scale * u(rng);
-        expr::Graph g;
-        expr::Expr xs[3];
-        for (int i = 0; i < 3; ++i) xs[i] = expr::variable(g, i);
-        std::vector<expr::Expr> eqs;
-        for (int i = 0; i < 3; ++i) {
-            expr::Expr e = B[i] * sqr(xs[i] - p[i]);
-            for (int j = 0; j < 3; ++j) e = e + A[3 * i + j] * (xs[j] - p[j]);
-            eqs.push_back(e);
-        }
-        const expr::Tape t(g, eqs, 3);
+        const expr::Tape t = quadratic_system(p, A, B);
         expr::Workspace w;
         t.prepare(w);
         solve::Krawczyk k(t);
@@ -180,7 +177,6 @@ TEST_CASE("Newton steps keep every root of systems scaled into the underflow ran
         const double rad = std::ldexp(small_unknowns ? scale : 1.0, -(trial % 40));
         for (int i = 0; i < 3; ++i) b[i] = {p[i] - rad * std::fabs(u(rng)), p[i] + rad * std::fabs(u(rng))};
         for (int it = 0; it < 4; ++it) {
-            ++steps;
             const auto o = k.step(b, w);
             INFO("trial " << trial << " step " << it);
             REQUIRE(o != solve::Krawczyk::Outcome::NoSolution);
