@@ -1,7 +1,6 @@
 #include "cdpr/model/input_frame_check.hpp"
 
 #include <cmath>
-#include <stdexcept>
 
 #include "cdpr/interval/fp_state.hpp"
 #include "cdpr/model/canonical_robot.hpp"
