@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "cdpr/io/shortest_number.hpp"
 #include "commands.hpp"
 #include "exit_status.hpp"
 
@@ -24,50 +25,50 @@ std::vector<model::DgpProblem> make_problems(const io::Config& config) {
     return out;
 }
 
+// The user's numbers are echoed as typed (io::shortest: 2.8, not 2.7999999999999998).
 std::string describe(const io::Config& c, const model::DgpProblem& problem) {
+    using io::shortest;
     const model::Instance& in = c.spec.instance;
-    char buf[512];
     std::string limits;
-    if (std::isfinite(c.limits.max_time_s)) {
-        std::snprintf(buf, sizeof buf, "max_time %g s", c.limits.max_time_s);
-        limits = buf;
-    }
+    if (std::isfinite(c.limits.max_time_s)) limits = "max_time " + shortest(c.limits.max_time_s) + " s";
     if (c.limits.max_boxes != solve::Limits{}.max_boxes)
         limits += (limits.empty() ? "" : ", ") + std::string("max_boxes ") + std::to_string(c.limits.max_boxes);
-    std::string cables;
-    if (c.batch) cables = "a batch of " + std::to_string(c.lengths.size()) + " instances (cable lengths), the first";
-    else cables = "3 cables";
+    const std::string cables =
+        c.batch ? "a batch of " + std::to_string(c.lengths.size()) + " instances (cable lengths), the first" : "3 cables";
     // The tension bounds searched: tension_max unless search.domain gives a tension its own.
     const interval::Box& asked = problem.requested_domain();
-    std::string tensions;
     bool plain = true;
     for (int i = 9; i < 12; ++i) plain = plain && asked[i].lo() == 0.0 && asked[i].hi() == problem.tension_max();
-    if (plain) {
-        std::snprintf(buf, sizeof buf, "tensions up to %g N", problem.tension_max());
-        tensions = buf;
-    } else {
-        std::snprintf(buf, sizeof buf, "tensions tau1 [%g, %g], tau2 [%g, %g], tau3 [%g, %g] N", asked[9].lo(), asked[9].hi(),
-                      asked[10].lo(), asked[10].hi(), asked[11].lo(), asked[11].hi());
-        tensions = buf;
-    }
-    std::snprintf(buf, sizeof buf,
-                  "%s of lengths %g, %g, %g m, load %g N, %s; %s, epsilon %g, "
-                  "bisector %s, shaving %s; limits: %s",
-                  cables.c_str(), in.lengths[0], in.lengths[1], in.lengths[2], in.robot.load.norm(), tensions.c_str(),
-                  model::to_string(c.spec.formulation), c.options.epsilon, solve::to_string(c.options.bisector),
-                  c.options.shaving ? "on" : "off", limits.empty() ? "none" : limits.c_str());
-    return buf;
+    std::string tensions;
+    if (plain && !problem.tension_capped()) tensions = "tensions not capped (no search.tension_max)";
+    else if (plain) tensions = "tensions up to " + shortest(problem.tension_max()) + " N";
+    else
+        tensions = "tensions tau1 [" + shortest(asked[9].lo()) + ", " + shortest(asked[9].hi()) + "], tau2 [" +
+                   shortest(asked[10].lo()) + ", " + shortest(asked[10].hi()) + "], tau3 [" + shortest(asked[11].lo()) +
+                   ", " + shortest(asked[11].hi()) + "] N";
+    return cables + " of lengths " + shortest(in.lengths[0]) + ", " + shortest(in.lengths[1]) + ", " +
+           shortest(in.lengths[2]) + " m, load " + shortest(in.robot.load.norm()) + " N, " + tensions + "; " +
+           model::to_string(c.spec.formulation) + " (" + c.formulation_chosen_by + "), epsilon " +
+           shortest(c.options.epsilon) + ", bisector " + solve::to_string(c.options.bisector) + ", shaving " +
+           (c.options.shaving ? "on" : "off") + "; limits: " + (limits.empty() ? "none" : limits);
 }
 
 namespace {
 // "x1 [-7.5, 7.5]  y1 [...] ..." over the 12 unknowns; tensions times `force_unit` (to N).
+// The requested box (force_unit 1) is the user's: its bounds as typed; the canonical one is
+// computed: 6 digits.
 std::string box_text(const interval::Box& b, double force_unit) {
     std::string out;
     char buf[96];
     for (int i = 0; i < model::kUnknowns; ++i) {
         const double s = i >= 9 ? force_unit : 1.0;
-        std::snprintf(buf, sizeof buf, "%s%s [%.6g, %.6g]", i ? "  " : "", model::kUnknownNames[i], b[i].lo() * s, b[i].hi() * s);
-        out += buf;
+        if (force_unit == 1.0)
+            out += (i ? "  " : "") + std::string(model::kUnknownNames[i]) + " [" + io::shortest(b[i].lo()) + ", " +
+                   io::shortest(b[i].hi()) + "]";
+        else {
+            std::snprintf(buf, sizeof buf, "%s%s [%.6g, %.6g]", i ? "  " : "", model::kUnknownNames[i], b[i].lo() * s, b[i].hi() * s);
+            out += buf;
+        }
     }
     return out;
 }
@@ -75,7 +76,10 @@ std::string box_text(const interval::Box& b, double force_unit) {
 
 int run_check(const CliArgs& args) {
     io::Config config = io::load_config(args.config, args.overrides);
-    if (args.formulation) config.spec.formulation = *args.formulation;
+    if (args.formulation) {
+        config.spec.formulation = *args.formulation;
+        config.formulation_chosen_by = "--formulation";
+    }
     const std::vector<model::DgpProblem> problems = make_problems(config);
     const model::DgpProblem& p = problems[0];
     std::cout << args.config.string() << ": ok\n" << describe(config, p) << '\n'

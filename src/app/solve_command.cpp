@@ -10,6 +10,7 @@
 #include "cdpr/io/output_dir.hpp"
 #include "cdpr/io/pending_csv.hpp"
 #include "cdpr/io/provenance.hpp"
+#include "cdpr/io/shortest_number.hpp"
 #include "cdpr/io/solutions_csv.hpp"
 #include "cdpr/io/summary_json.hpp"
 #include "cdpr/io/trace_csv.hpp"
@@ -125,7 +126,10 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     std::string error;
     try {
         loaded.emplace(io::load_config(args.config, args.overrides));
-        if (args.formulation) loaded->spec.formulation = *args.formulation;
+        if (args.formulation) {
+            loaded->spec.formulation = *args.formulation;
+            loaded->formulation_chosen_by = "--formulation";
+        }
         problems = make_problems(*loaded);
         shown_dir = args.out ? *args.out : fs::path("results") / (loaded->name.empty() ? "run" : loaded->name);
         checkpoint_path = checkpoint_file(*loaded, shown_dir);
@@ -244,6 +248,8 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     summary.searched_canonical = first.searched_domain();
     summary.requested = first.requested_domain();
     summary.config = config.as_read;
+    summary.formulation = model::to_string(config.spec.formulation);
+    summary.formulation_chosen_by = config.formulation_chosen_by;
     summary.pending_boxes = result.pending();
     summary.stopped_by = stop_name(result.stopped_by);
     summary.checkpoint = checkpoint_path.string();
@@ -275,8 +281,9 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         if (config.batch) print_instance_table(std::cout, summary.instances);
         else if (!solutions[0].empty()) print_solution_table(std::cout, solutions[0], args.wide);
         else if (result.complete())
-            std::cout << "No equilibrium: the whole domain was searched and holds no solution with tensions in [0, "
-                      << first.tension_max() << "] N (this is a complete answer, not an error).\n";
+            std::cout << "No equilibrium: the whole domain was searched and holds no solution with tensions "
+                      << (first.tension_capped() ? "in [0, " + io::shortest(first.tension_max()) + "] N" : "above 0")
+                      << " (this is a complete answer, not an error).\n";
         // Certified solutions are equilibria; an uncertain box may hold one, several or none.
         std::string found;
         if (summary.uncertain == 0)
@@ -291,6 +298,13 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         std::snprintf(line, sizeof line, "%s%s in %.2f s, %llu boxes; written to %s", found.c_str(),
                       config.batch ? (" over " + std::to_string(problems.size()) + " instances").c_str() : "",
                       summary.total_s, static_cast<unsigned long long>(summary.stats.boxes), shown_dir.string().c_str());
+        if (first.tension_capped() || summary.stats.beyond_cap > 0)
+            std::cout << (first.tension_capped() ? "Tensions capped at " + io::shortest(first.tension_max()) + " N (search.tension_max): "
+                                                 : std::string("Tensions capped by search.domain: "))
+                      << summary.stats.beyond_cap
+                      << " boxes were discarded because every pose in them needs a tension above a cap; equilibria "
+                         "beyond the cap are not searched (0 does not prove there are none: solve without "
+                         "search.tension_max to know).\n";
         std::cout << line << '\n';
         if (result.stopped_by == solve::StopReason::MaxTime || result.stopped_by == solve::StopReason::MaxBoxes)
             std::cout << "INCOMPLETE: stopped by solver." << summary.stopped_by << " with " << summary.pending_boxes

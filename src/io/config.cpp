@@ -161,6 +161,7 @@ void read_solver(const YamlField& solver, Config& c) {
     if (solver.is_null()) return;
     solver.expect_map(kSolverKeys);
     if (auto f = solver.optional("formulation")) {
+        c.formulation_chosen_by = "solver.formulation";
         const std::string s = f->string();
         if (!model::parse_formulation(s, c.spec.formulation)) {
             const std::string near = detail::nearest(s, kFormulations);
@@ -339,6 +340,7 @@ Config load_validated(Config& c, const YAML::Node& root, const std::string& name
     read_robot(top.required("robot"), c.spec.instance);
     read_cables(top.required("cables"), c);
     if (auto f = top.optional("search")) read_search(*f, c.spec);
+    c.formulation_chosen_by.clear();
     if (auto f = top.optional("solver")) read_solver(*f, c);
     if (auto f = top.optional("parallel")) read_parallel(*f, c);
     if (auto f = top.optional("checkpoint")) read_checkpoint(*f, c);
@@ -351,9 +353,7 @@ Config load_validated(Config& c, const YAML::Node& root, const std::string& name
         throw ConfigError(name + ":" + std::to_string(it == c.lines.end() ? 1 : it->second) + ": " + key + ": " +
                           e.what());
     }
-    if (!c.spec.tension_max && !std::isfinite(2.0 * c.spec.instance.robot.load.norm()))
-        throw ConfigError(name + ":" + std::to_string(c.lines.at("robot.load")) +
-                          ": robot.load: too large: the default search.tension_max, 2 |load|, is not finite");
+    if (c.formulation_chosen_by.empty()) c.spec.formulation = model::default_formulation(c.spec, c.formulation_chosen_by);
     c.as_read = detail::yaml_to_json(root);
     return c;
 }

@@ -29,7 +29,9 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
                   {"bisections", run.stats.bisections},
                   {"contractions", run.stats.contractions},
                   {"newton_steps", run.stats.newton_steps},
-                  {"discarded", run.stats.discarded}};
+                  {"discarded", run.stats.discarded},
+                  {"discarded_beyond_cap", run.stats.beyond_cap}};
+    j["formulation"] = {{"used", run.formulation}, {"chosen_by", run.formulation_chosen_by}};
     j["time"] = {{"total_s", run.total_s}, {"solve_s", run.solve_s}};
     j["domain"] = {{"searched_canonical", box_json(run.names, run.searched_canonical)},
                    {"requested", box_json(run.names, run.requested)}};

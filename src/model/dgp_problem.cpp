@@ -74,6 +74,12 @@ std::vector<int> equation_indices(const std::vector<std::string>& wanted, const 
 
 }  // namespace
 
+Formulation default_formulation(const ProblemSpec& spec, std::string& why) {
+    const bool capped = spec.tension_max || (spec.domain[9] && spec.domain[10] && spec.domain[11]);
+    why = capped ? "default: every tension bounded, R1" : "default: no tension cap, R3";
+    return capped ? Formulation::R1 : Formulation::R3;
+}
+
 DgpProblem::DgpProblem(const ProblemSpec& spec)
     : spec_(spec),
       frame_(validated(spec.instance).robot),
@@ -81,8 +87,10 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
       check_(spec.instance) {
     const interval::ScopedFpState fp;  // the domain's enclosures below
     const Instance& in = spec.instance;
-    tension_max_ = spec.tension_max.value_or(2.0 * in.robot.load.norm());
-    if (!(tension_max_ > 0.0) || !std::isfinite(tension_max_))
+    // No cap by default: the tensions are searched in [0, +inf) (tension_filter.hpp bounds them
+    // from the pose where it can).
+    tension_max_ = spec.tension_max.value_or(std::numeric_limits<double>::infinity());
+    if (spec.tension_max && (!(*spec.tension_max > 0.0) || !std::isfinite(*spec.tension_max)))
         throw std::invalid_argument("search.tension_max must be a finite number > 0");
 
     requested_ = Box(kUnknowns);
@@ -109,7 +117,8 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
             throw std::invalid_argument(std::string("search.domain.") + kUnknownNames[i] +
                                         ": the bounds leave nothing to search (lower > upper, or outside the reach of the cable)");
     r1_ = build_r1(robot_, canonical);
-    r1_.box_filter = [robot = robot_](Box& b) { return contract_tensions(robot, b); };
+    const std::array<double, 3> cap{canonical[9].hi(), canonical[10].hi(), canonical[11].hi()};
+    r1_.box_filter = [robot = robot_, cap](Box& b) { return contract_tensions(robot, b, cap); };
     const Formulation f = spec.formulation;
     if (f == Formulation::R1) {
         system_ = build_r1(robot_, canonical, spec.redundant_equations);

@@ -60,7 +60,7 @@ std::vector<Solution> lift_to_r1(const std::vector<Solution>& pose_solutions, co
     solve::SolutionSet lifted;
     for (const Solution& s : pose_solutions) {
         std::array<Interval, 3> tensions = {r1.domain[9], r1.domain[10], r1.domain[11]};
-        if (!enclose_tensions(robot, s.enclosure, tensions)) continue;
+        if (enclose_tensions(robot, s.enclosure, tensions) != solve::FilterResult::Kept) continue;
         if (s.status == SolutionStatus::Certified)
             if (const std::optional<Solution> c = certify_root(s, robot, r1, search)) {
                 lifted.add(*c);

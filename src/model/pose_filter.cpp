@@ -22,20 +22,21 @@ PoseBoxFilter::PoseBoxFilter(const CanonicalRobot& robot, const std::array<Inter
     if (kind == PoseFilter::Equilibrium) equilibrium_ = std::make_shared<const Equilibrium>(robot, Box(12));
 }
 
-bool PoseBoxFilter::operator()(Box& pose) const {
+solve::FilterResult PoseBoxFilter::operator()(Box& pose) const {
     Box y(12);
     for (int i = 0; i < 9; ++i) y[i] = pose[i];
     for (int i = 0; i < 3; ++i) y[9 + i] = range_[i];
-    if (!contract_tensions(robot_, y)) return false;
-    if (!equilibrium_) return true;
+    const solve::FilterResult fit = contract_tensions(robot_, y, {range_[0].hi(), range_[1].hi(), range_[2].hi()});
+    if (fit != solve::FilterResult::Kept) return fit;
+    if (!equilibrium_) return fit;
     // One workspace per thread: the filter is const and may be shared by several searches.
     thread_local expr::Workspace w;
     const expr::Tape& tape = equilibrium_->r1.tape;
     if (w.v.size() != static_cast<std::size_t>(tape.num_nodes())) tape.prepare(w);
     int rounds = 0;
-    if (!equilibrium_->hc4.contract(y, w, rounds)) return false;
+    if (!equilibrium_->hc4.contract(y, w, rounds)) return solve::FilterResult::Empty;
     for (int i = 0; i < 9; ++i) pose[i] = y[i];
-    return true;
+    return solve::FilterResult::Kept;
 }
 
 }  // namespace cdpr::model

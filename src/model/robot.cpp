@@ -26,6 +26,7 @@ void validate(const Instance& in) {
     if (!finite(in.robot.center_of_mass)) throw std::invalid_argument("center_of_mass is not finite");
     if (!finite(in.robot.load)) throw std::invalid_argument("load is not finite");
     if (!(in.robot.load.norm() > 0.0)) throw std::invalid_argument("load must be a non-zero force vector");
+    if (!std::isfinite(in.robot.load.norm())) throw std::invalid_argument("load is too large: its magnitude is not a finite number");
     require_triangle(in.robot.base, "base");
     require_triangle(in.robot.platform, "platform");
 }

@@ -1,42 +1,123 @@
 #include "cdpr/model/tension_filter.hpp"
 
+#include <cmath>
+#include <limits>
+
 #include <Eigen/Dense>
 
 #include "cdpr/interval/extended_division.hpp"
+#include "pose_terms.hpp"
 
 namespace cdpr::model {
 
 using interval::Interval;
 
-bool contract_tensions(const CanonicalRobot& r, interval::Box& box) {
-    Interval A[3][3];  // A[k][i]: component k of b_i - a_i
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A bound r with |t_i| <= r for every solution t of the interval system M t = rhs (n rows, 3
+// unknowns), preconditioned by C (3 x n): t = C rhs + (I - C M) t, so ||t|| <= ||C rhs|| / (1 - beta)
+// with beta >= ||I - C M|| (infinity norm) when beta < 1; +inf otherwise. Bounds rounded upward.
+template <int n>
+double tension_bound(const Eigen::Matrix<double, 3, n>& C, const Interval (&M)[n][3], const Interval (&rhs)[n]) {
+    double beta = 0.0, cb = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        Interval row(0.0), c(0.0);
+        for (int j = 0; j < 3; ++j) {
+            Interval cm(i == j ? 1.0 : 0.0);
+            for (int k = 0; k < n; ++k) cm -= C(i, k) * M[k][j];
+            row += Interval(cm.mag());
+        }
+        for (int k = 0; k < n; ++k) c += C(i, k) * rhs[k];
+        beta = std::max(beta, row.hi());
+        cb = std::max(cb, c.mag());
+    }
+    if (!(beta < 1.0)) return kInf;
+    return (Interval(cb) / (Interval(1.0) - Interval(beta))).hi();
+}
+
+// The bound from all six equilibrium rows (10a)-(10f).
+double tension_bound_six_rows(const CanonicalRobot& r, const interval::Box& box) {
+    Interval y[9];
+    for (int i = 0; i < 9; ++i) y[i] = box[i];
+    const auto lift = [](const auto& v) { return Interval(v); };
+    const auto gb1 = detail::center_of_mass_xy_from_b1<Interval>(r, y, lift);
+    const Interval Q(r.load);
+    Interval W[6][3], w[6];
+    for (int i = 0; i < 3; ++i) {
+        const Vec3& a = r.a[i];
+        for (int k = 0; k < 3; ++k) {
+            W[k][i] = y[3 * i + k] - Interval(a(k));
+            const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;  // (a_i x b_i)_k
+            W[3 + k][i] = Interval(a(k1)) * y[3 * i + k2] - Interval(a(k2)) * y[3 * i + k1];
+        }
+    }
+    w[0] = w[1] = w[5] = Interval(0.0);
+    w[2] = Q;
+    w[3] = Q * (y[1] + gb1[1]);
+    w[4] = -(Q * (y[0] + gb1[0]));
+    Eigen::Matrix<double, 6, 3> mid;
+    for (int k = 0; k < 6; ++k)
+        for (int i = 0; i < 3; ++i) mid(k, i) = W[k][i].mid();
+    if (!mid.allFinite()) return kInf;
+    const Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix<double, 6, 3>> cod(mid);
+    if (cod.rank() < 3) return kInf;
+    const Eigen::Matrix<double, 3, 6> C = cod.pseudoInverse();
+    if (!C.allFinite()) return kInf;
+    return tension_bound<6>(C, W, w);
+}
+
+double force_bound(const CanonicalRobot& r, const Eigen::Matrix3d& C, const Interval (&A)[3][3]) {
+    return tension_bound<3>(C, A, {Interval(0.0), Interval(0.0), Interval(r.load)});
+}
+
+// A[k][i]: component k of b_i - a_i over the box; C = mid(A)^-1 when regular.
+bool force_rows(const CanonicalRobot& r, const interval::Box& box, Interval (&A)[3][3], Eigen::Matrix3d& C) {
     Eigen::Matrix3d mid;
     for (int i = 0; i < 3; ++i)
         for (int k = 0; k < 3; ++k) {
             A[k][i] = box[3 * i + k] - Interval(r.a[i](k));
             mid(k, i) = A[k][i].mid();
         }
+    if (!mid.allFinite()) return false;
     Eigen::FullPivLU<Eigen::Matrix3d> lu(mid);
-    if (!lu.isInvertible()) return true;
-    const Eigen::Matrix3d C = lu.inverse();
+    if (!lu.isInvertible()) return false;
+    C = lu.inverse();
+    return true;
+}
 
+// One sweep on box (R1 layout); false when some tension interval becomes empty.
+bool sweep(const CanonicalRobot& r, interval::Box& box) {
     Interval t[3];
     for (int i = 0; i < 3; ++i) t[i] = box[9 + i] * r.exact.inv_rho[i];
-    Interval CA[3][3], Cb[3];
-    for (int i = 0; i < 3; ++i) {
-        Cb[i] = C(i, 2) * Interval(r.load);  // the right-hand side is (0, 0, Q)
-        for (int j = 0; j < 3; ++j) {
-            Interval s(0.0);
-            for (int k = 0; k < 3; ++k) s += C(i, k) * A[k][j];
-            CA[i][j] = s;
-        }
+    const bool unbounded = !(std::isfinite(t[0].hi()) && std::isfinite(t[1].hi()) && std::isfinite(t[2].hi()));
+
+    Interval A[3][3];
+    Eigen::Matrix3d C;
+    const bool regular = force_rows(r, box, A, C);
+    if (unbounded) {
+        double bound = regular ? force_bound(r, C, A) : kInf;
+        if (!std::isfinite(bound)) bound = tension_bound_six_rows(r, box);
+        for (int i = 0; i < 3; ++i) t[i] = interval::intersect(t[i], Interval(-bound, bound));
     }
-    for (int i = 0; i < 3; ++i) {
-        Interval s = Cb[i];
-        for (int j = 0; j < 3; ++j)
-            if (j != i) s -= CA[i][j] * t[j];
-        t[i] = interval::intersect_quotient(t[i], s, CA[i][i]);
-        if (t[i].is_empty()) return false;
+    if (regular) {
+        Interval CA[3][3], Cb[3];
+        for (int i = 0; i < 3; ++i) {
+            Cb[i] = C(i, 2) * Interval(r.load);  // the right-hand side is (0, 0, Q)
+            for (int j = 0; j < 3; ++j) {
+                Interval s(0.0);
+                for (int k = 0; k < 3; ++k) s += C(i, k) * A[k][j];
+                CA[i][j] = s;
+            }
+        }
+        for (int i = 0; i < 3; ++i) {
+            Interval s = Cb[i];
+            for (int j = 0; j < 3; ++j)
+                if (j != i) s -= CA[i][j] * t[j];
+            t[i] = interval::intersect_quotient(t[i], s, CA[i][i]);
+            if (t[i].is_empty()) return false;
+        }
     }
     for (int i = 0; i < 3; ++i) {
         box[9 + i] = interval::intersect(box[9 + i], t[i] * Interval(r.rho[i]));  // tau = rho t, exact rho
@@ -45,13 +126,35 @@ bool contract_tensions(const CanonicalRobot& r, interval::Box& box) {
     return true;
 }
 
-bool enclose_tensions(const CanonicalRobot& r, const interval::Box& pose, std::array<Interval, 3>& tensions) {
+}  // namespace
+
+double equilibrium_tension_bound(const CanonicalRobot& r, const interval::Box& pose, TensionRows rows) {
+    if (rows == TensionRows::All) return tension_bound_six_rows(r, pose);
+    Interval A[3][3];
+    Eigen::Matrix3d C;
+    return force_rows(r, pose, A, C) ? force_bound(r, C, A) : kInf;
+}
+
+solve::FilterResult contract_tensions(const CanonicalRobot& r, interval::Box& box, const std::array<double, 3>& cap) {
+    interval::Box before = box;
+    if (sweep(r, box)) return solve::FilterResult::Kept;
+    if (!(std::isfinite(cap[0]) || std::isfinite(cap[1]) || std::isfinite(cap[2]))) return solve::FilterResult::Empty;
+    // Would the pose box balance the load with tensions uncapped, all above the cap for some cable?
+    for (int i = 0; i < 3; ++i) before[9 + i] = Interval(0.0, kInf);
+    if (!sweep(r, before)) return solve::FilterResult::Empty;
+    for (int i = 0; i < 3; ++i)
+        if (before[9 + i].lo() > cap[i]) return solve::FilterResult::EmptyBeyondCap;
+    return solve::FilterResult::Empty;
+}
+
+solve::FilterResult enclose_tensions(const CanonicalRobot& r, const interval::Box& pose, std::array<Interval, 3>& tensions) {
     interval::Box box(12);
     for (int i = 0; i < 9; ++i) box[i] = pose[i];
     for (int i = 0; i < 3; ++i) box[9 + i] = tensions[i];
-    if (!contract_tensions(r, box)) return false;
-    for (int i = 0; i < 3; ++i) tensions[i] = box[9 + i];
-    return true;
+    const solve::FilterResult fit = contract_tensions(r, box, {tensions[0].hi(), tensions[1].hi(), tensions[2].hi()});
+    if (fit == solve::FilterResult::Kept)
+        for (int i = 0; i < 3; ++i) tensions[i] = box[9 + i];
+    return fit;
 }
 
 }  // namespace cdpr::model

@@ -22,14 +22,19 @@ Search::Search(const System& system, const SearchOptions& options)
     system.tape.prepare(w_);
     for (int i = 0; i < system.num_vars(); ++i) {
         const double w = system.domain[i].width();
-        inverse_domain_width_[i] = w > 0.0 ? 1.0 / w : 1.0;
+        inverse_domain_width_[i] = w > 0.0 && std::isfinite(w) ? 1.0 / w : 1.0;
     }
 }
 
 // The box's size relative to the domain (sum of relative widths), to judge contraction.
+// An unbounded variable (no tension cap) counts as one domain width until bounded, and at most one
+// after (its inverse width is 1: tensions are in units of |load|).
 double Search::size_of(const Box& box) const {
     double s = 0.0;
-    for (std::size_t i = 0; i < box.size(); ++i) s += box[i].width() * inverse_domain_width_[i];
+    for (std::size_t i = 0; i < box.size(); ++i) {
+        const double w = box[i].width();
+        s += std::isfinite(w) ? std::min(w * inverse_domain_width_[i], 1.0) : 1.0;
+    }
     return s;
 }
 
@@ -49,12 +54,17 @@ bool Search::contract(Box& box, SearchStats& stats, bool& unique) {
         const double before = size_of(box);
         if (system_->box_filter) {
             ++stats.contractions;
-            if (!system_->box_filter(box)) return false;
+            const FilterResult f = system_->box_filter(box);
+            if (f == FilterResult::EmptyBeyondCap) ++stats.beyond_cap;
+            if (f != FilterResult::Kept) return false;
         }
         int hc4_rounds = 0;
         const bool feasible = hc4_.contract(box, w_, hc4_rounds);
         stats.contractions += hc4_rounds;
         if (!feasible) return false;
+        // Krawczyk needs a bounded box (an unbounded tension, no cap, that the filter could not
+        // bound yet: the pose box is too wide); it can neither prove nor narrow anything there.
+        if (!box.bounded()) break;
         for (int it = 0; it < options_.newton_iterations; ++it) {
             const double s = size_of(box);
             ++stats.newton_steps;
@@ -128,6 +138,7 @@ Search::Fate Search::process(Box& box, SolutionSet& found, SearchStats& stats) {
         // HC4 can shrink a box around a regular root to a few ulps, too thin for K(X) ⊂ int X to
         // show; try the test on slightly inflated copies (epsilon-inflation) before giving up.
         for (const double scale : {1e-9, 1e-6, 1e-3}) {
+            if (!box.bounded()) break;  // a tension still unbounded: nothing to prove
             Box inflated = box;
             for (std::size_t i = 0; i < box.size(); ++i) {
                 const double r = std::max(box[i].width(), scale * (options_.epsilon + std::fabs(box[i].mid())));

@@ -39,6 +39,10 @@ endforeach()
 add_test(NAME "e2e: progress in a log every 10 s" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_progress_log.py
          $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
 set_tests_properties("e2e: progress in a log every 10 s" PROPERTIES TIMEOUT 600)
+# No silent tension cap: the default finds an equilibrium above 2 |load|; a cap says so.
+add_test(NAME "e2e: no silent tension cap" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_tension_cap.py
+         $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
+set_tests_properties("e2e: no silent tension cap" PROPERTIES TIMEOUT 600)
 # An uncertain box: stability undecided, the final line a lower bound.
 add_test(NAME "e2e: uncertain boxes say what they are" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_uncertain.py
          $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})

@@ -17,6 +17,7 @@ inline model::ProblemSpec paper_example(int which) {
     r.center_of_mass = s * model::Vec3(r2 / 2, r2 / 2, 0);
     r.load = model::Vec3(0, 0, 1);
     spec.instance.lengths = {7.5, 10.0, 9.5};
+    spec.tension_max = 2.0;  // the paper's bound, as in configs/example*.yaml
     return spec;
 }
 

@@ -132,7 +132,7 @@ TEST_CASE("the tension enclosure keeps a box whose tension system is singular", 
     for (int i = 0; i < 3; ++i)
         for (int k = 0; k < 3; ++k) pose[3 * i + k] = r.a[i](k) + (k == 2 ? r.rho[i] : 0.0);
     std::array<interval::Interval, 3> tensions = {interval::Interval(0, 2), interval::Interval(0, 2), interval::Interval(0, 2)};
-    CHECK(model::enclose_tensions(r, pose, tensions));
+    CHECK(model::enclose_tensions(r, pose, tensions) == solve::FilterResult::Kept);
     for (const auto& t : tensions) CHECK((t.lo() == 0.0 && t.hi() == 2.0));
     // A regular pose whose forces need a negative tension is discarded: all three cables pull
     // up and towards +x, which no positive combination balances against a load along +z.
@@ -141,7 +141,7 @@ TEST_CASE("the tension enclosure keeps a box whose tension system is singular", 
         pose[3 * i + 1] = r.a[i](1) + (i == 1 ? 2.0 : 0.0);
         pose[3 * i + 2] = r.a[i](2) + (i == 2 ? 2.0 : 1.0);
     }
-    CHECK_FALSE(model::enclose_tensions(r, pose, tensions));
+    CHECK(model::enclose_tensions(r, pose, tensions) == solve::FilterResult::Empty);
 }
 
 TEST_CASE("Example 2: R3's spurious roots are dropped by the lift, duplicates merged", "[model][formulations]") {

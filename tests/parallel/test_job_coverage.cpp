@@ -15,6 +15,7 @@
 #include <boost/archive/text_oarchive.hpp>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -265,6 +266,9 @@ TEST_CASE("Job, Result and RankStats survive binary and text archives unchanged"
         CHECK(j.budget == 1000);
         CHECK(same_box(j.box, job.box));
         CHECK(std::signbit(j.box[3].lo()));
+        parallel::Job unbounded = job;  // a tension without a cap
+        unbounded.box[11] = {0.0, std::numeric_limits<double>::infinity()};
+        CHECK(same_box(round_trip<boost::archive::binary_oarchive, boost::archive::binary_iarchive>(unbounded).box, unbounded.box));
         const auto back = round_trip<boost::archive::binary_oarchive, boost::archive::binary_iarchive>(result);
         CHECK(back.id == 42);
         CHECK(back.instance == 4);

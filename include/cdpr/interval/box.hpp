@@ -28,6 +28,12 @@ public:
             if (v_[i].is_empty()) return true;
         return false;
     }
+    // Every bound finite (a search without a tension cap starts with unbounded tensions).
+    bool bounded() const {
+        for (std::size_t i = 0; i < n_; ++i)
+            if (!std::isfinite(v_[i].lo()) || !std::isfinite(v_[i].hi())) return false;
+        return true;
+    }
     double max_width() const {
         double w = 0.0;
         for (std::size_t i = 0; i < n_; ++i) w = std::max(w, v_[i].width());

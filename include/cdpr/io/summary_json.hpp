@@ -43,6 +43,7 @@ struct RunSummary {
     interval::Box searched_canonical;        // the box searched (canonical frame)
     interval::Box requested;                 // the box asked for (input frame)
     nlohmann::ordered_json config;                   // the config as read
+    std::string formulation, formulation_chosen_by;  // the one solved, and what chose it (io::Config)
     std::size_t pending_boxes = 0;           // boxes left by a limit (written to pending.csv)
     std::string stopped_by;                  // max_time | max_boxes | SIGUSR1 | SIGINT | SIGTERM
     std::string checkpoint;                  // the checkpoint file written

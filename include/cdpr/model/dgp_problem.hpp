@@ -26,7 +26,7 @@ struct ProblemSpec {
     Instance instance;
     Formulation formulation = Formulation::R1;
     R2Tensions r2_tensions = R2Tensions::Forces;  // R2: which rows of (10) give the tensions
-    std::optional<double> tension_max;  // default 2 |load|
+    std::optional<double> tension_max;  // N; none: no cap (tensions in [0, +inf))
     // Bounds of any unknown in the input frame (pose) or in N (tensions), by index in kUnknownNames.
     std::array<std::optional<interval::Interval>, kUnknowns> domain;
     // Which equations HC4 (2B) and 3B shaving use, by name (equation_names of the formulation);
@@ -35,6 +35,13 @@ struct ProblemSpec {
     bool redundant_equations = false;  // add the formulation's redundant equations (HC4 only)
     PoseFilter pose_filter = PoseFilter::Equilibrium;  // R2, R3: the box filter (pose_filter.hpp)
 };
+
+// The formulation solved when none is asked for, decided by the config alone (so every rank count
+// and a resume agree): R1, the fastest on the robot population, when every tension has a finite
+// upper bound (search.tension_max, or all three search.domain.tau*); else R3, which needs none
+// (R1 without a cap leaves tensions unbounded on wide pose boxes, where only HC4 can prune:
+// docs/performance.md). `why` gets the reason, for summary.json.
+Formulation default_formulation(const ProblemSpec& spec, std::string& why);
 
 // A solution in the input frame.
 struct ReportedSolution {
@@ -71,7 +78,9 @@ public:
     const solve::System& system() const { return system_; }
     const CanonicalRobot& canonical() const { return robot_; }
     const CanonicalFrame& frame() const { return frame_; }
+    // The cap on every tension (N): search.tension_max, +inf when none was set.
     double tension_max() const { return tension_max_; }
+    bool tension_capped() const { return std::isfinite(tension_max_); }
     // The box system() searches (canonical frame; the search starts from it), the same box over
     // all 12 unknowns (for R2 and R3 the tensions are those their filter admits) and the box
     // requested (input frame).

@@ -1,7 +1,7 @@
 #pragma once
 // The box filter of R2 and R3, which have no tension unknowns (filter F1's tension test, paper
 // Sec. 4.6), on pose boxes x1 .. z3:
-// 1. the tensions within the range searched (R1's: [0, tension_max] by default) that some pose
+// 1. the tensions within the range searched ([0, tension_max], or [0, +inf) without a cap) that some pose
 //    of the box can balance, from the force rows (10a)-(10c) (enclose_tensions); when none can,
 //    some tension is certainly negative or above its bound for every pose: the box is discarded;
 // 2. (Equilibrium, the default) HC4 of R1's six equilibrium equations (10a)-(10f) over the box
@@ -18,6 +18,7 @@
 
 #include "cdpr/interval/box.hpp"
 #include "cdpr/model/canonical_robot.hpp"
+#include "cdpr/solve/system.hpp"
 
 namespace cdpr::model {
 
@@ -26,8 +27,9 @@ enum class PoseFilter { Tensions, Equilibrium };
 class PoseBoxFilter {
 public:
     PoseBoxFilter(const CanonicalRobot& robot, const std::array<interval::Interval, 3>& tension_range, PoseFilter kind);
-    // Narrows the pose box (9 intervals); false when it holds no equilibrium with tensions in range.
-    bool operator()(interval::Box& pose) const;
+    // Narrows the pose box (9 intervals); Empty (or EmptyBeyondCap, tension_filter.hpp) when it
+    // holds no equilibrium with tensions in range.
+    solve::FilterResult operator()(interval::Box& pose) const;
 
 private:
     struct Equilibrium;  // R1's tape and its HC4 on (10a)-(10f)

@@ -13,15 +13,20 @@
 
 namespace cdpr::solve {
 
+// What a box filter concluded. EmptyBeyondCap: no solution in the box, and only because of a cap
+// the user put on the domain (R1: search.tension_max); counted apart (SearchStats::beyond_cap)
+// so the user learns that solutions may lie beyond it.
+enum class FilterResult { Kept, Empty, EmptyBeyondCap };
+
 struct System {
     expr::Tape tape;
     std::vector<std::string> names;       // one per unknown
     interval::Box domain;                 // the box searched
     std::vector<int> hc4_equations;       // equations HC4 (2B) revises; empty = all
     std::vector<int> shaving_equations;   // equations 3B shaving propagates with; empty = all
-    // Extra filter run with the contractors: narrows the box, false when it holds no solution.
+    // Extra filter run with the contractors: narrows the box, Empty when it holds no solution.
     // Must keep every solution (sound). Called once per contraction round, so no per-node cost.
-    std::function<bool(interval::Box&)> box_filter;
+    std::function<FilterResult(interval::Box&)> box_filter;
     // Bisection splits the first `split_first` unknowns while one of them is still worth
     // splitting (at least epsilon wide, above the resolution of doubles), the others only after (R1: the pose before the tensions, which the pose determines
     // through the box filter, so a generous tension bound costs no extra splits); 0: all alike.
