@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kMagic = "cdpr-dgp checkpoint 3\n";  // 1: one instance only, never released; 2: tensions in N
+const std::string kMagic = "cdpr-dgp checkpoint 4\n";  // 1: one instance only, never released; 2: tensions in N; 3: no discarded_beyond_cap
 
 [[noreturn]] void fail(const fs::path& file, const std::string& what) {
     throw CheckpointError(file.string() + ": " + what);

@@ -3,7 +3,7 @@
 // boxes of jobs in flight, solutions, counters) saved so that `cdpr-dgp solve CONFIG --resume FILE` can go on with any
 // number of ranks and end with exactly the solutions of an uninterrupted run.
 //
-// File: the line "cdpr-dgp checkpoint 2\n", then a Boost.Serialization binary archive of the
+// File: the line "cdpr-dgp checkpoint 4\n" (the format's version), then a Boost.Serialization binary archive of the
 // Checkpoint, then the FNV-1a 64-bit hash of the archive's bytes (8 bytes, little end first),
 // so a damaged file is refused rather than half read. `problem` identifies the problem (the
 // caller's choice; cdpr-dgp stores io::problem_identity): a checkpoint of another is refused. Written atomically:
