@@ -19,6 +19,13 @@ void ProgressLine::report(const solve::Progress& p) {
     shown_ = true;
 }
 
+void ProgressLine::report_phase(const std::string& what, double elapsed_s) {
+    if (!enabled_) return;
+    std::fprintf(stderr, "%s%s | elapsed %.1f s%s", tty_ ? "\r" : "", what.c_str(), elapsed_s, tty_ ? "\033[K" : "\n");
+    std::fflush(stderr);
+    shown_ = true;
+}
+
 void ProgressLine::finish() {
     if (shown_ && tty_) {
         std::fputs("\r\033[K", stderr);

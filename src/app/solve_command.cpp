@@ -203,6 +203,8 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     control.on_checkpoint = save;
     control.checkpoint_interval_s = config.checkpoint.interval_s;
     control.interrupted = [] { return interrupt_signal() != 0; };
+    std::uint64_t resumed_boxes = 0;  // limits count this run's boxes only
+    for (const solve::DriveState& s : from) resumed_boxes += s.stats.boxes;
     solve::BatchResult result;
     parallel::ParallelResult distributed;
     if (ranks == 1) {
@@ -218,11 +220,47 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     save(result.states());
 
     // Per instance: the solutions as R1 solutions (R2, R3: lifted) in the input frame, and the counts.
+    // After a complete search the lift obeys the run's limits and signals too: stopped, the run is
+    // incomplete or interrupted like a stopped search, and --resume (from the checkpoint just saved,
+    // which holds the whole search) lifts again.
+    const bool search_complete = result.complete();
+    const std::uint64_t search_boxes = result.stats().boxes - resumed_boxes;
+    std::uint64_t lift_boxes = 0;  // of the instances lifted so far
+    std::uint64_t instance_boxes = 0;  // of the instance being lifted, at its last check
+    double last_report_s = 0.0;
+    std::size_t lifting = 0;       // the instance being lifted
+    const model::LiftStop stop_lift = [&](std::uint64_t boxes) {
+        instance_boxes = boxes;
+        const double t = std::chrono::duration<double>(Clock::now() - start).count();
+        if (interrupt_signal() != 0) result.stopped_by = solve::StopReason::Interrupted;
+        else if (t > config.limits.max_time_s) result.stopped_by = solve::StopReason::MaxTime;
+        else if (search_boxes + lift_boxes + boxes >= config.limits.max_boxes) result.stopped_by = solve::StopReason::MaxBoxes;
+        if (t - last_report_s >= progress.interval_s()) {
+            last_report_s = t;
+            progress.report_phase("lifting the " + std::string(model::to_string(config.spec.formulation)) +
+                                      " solutions to R1: instance " + std::to_string(lifting + 1) + " of " +
+                                      std::to_string(problems.size()) + " | boxes " + std::to_string(lift_boxes + boxes),
+                                  t);
+        }
+        return result.stopped_by != solve::StopReason::None;
+    };
+    bool lift_stopped = false;
     std::vector<std::vector<model::ReportedSolution>> solutions(problems.size());
     for (std::size_t k = 0; k < problems.size(); ++k) {
-        const solve::DriveResult& r = result.instances[k];
-        for (const solve::Solution& s : problems[k].lift(r.solutions, config.options))
-            if (std::optional<model::ReportedSolution> rep = problems[k].report(s)) solutions[k].push_back(*rep);
+        solve::DriveResult& r = result.instances[k];
+        lifting = k;
+        std::optional<std::vector<solve::Solution>> lifted;
+        if (!lift_stopped) {
+            instance_boxes = 0;
+            lifted = search_complete ? problems[k].lift_until(r.solutions, config.options, stop_lift)
+                                     : problems[k].lift(r.solutions, config.options);
+            lift_stopped = !lifted;
+            lift_boxes += instance_boxes;
+        }
+        if (lift_stopped) r.stopped_by = result.stopped_by;  // this instance's solutions are not reported yet
+        else
+            for (const solve::Solution& s : *lifted)
+                if (std::optional<model::ReportedSolution> rep = problems[k].report(s)) solutions[k].push_back(*rep);
         io::sort_by_point(solutions[k]);
         io::InstanceSummary i;
         i.lengths = config.lengths[k];
@@ -240,8 +278,10 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         summary.verified += i.verified;
         if (config.batch) summary.instances.push_back(i);
     }
+    progress.finish();
     const model::DgpProblem& first = problems[0];
     summary.status = status_name(result.stopped_by);
+    summary.stopped_in = lift_stopped ? "lift" : "search";
     summary.stats = result.stats();
     summary.solve_s = result.solve_s;
     summary.names.assign(model::kUnknownNames.begin(), model::kUnknownNames.end());
@@ -307,14 +347,18 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
                          "search.tension_max to know).\n";
         std::cout << line << '\n';
         if (result.stopped_by == solve::StopReason::MaxTime || result.stopped_by == solve::StopReason::MaxBoxes)
-            std::cout << "INCOMPLETE: stopped by solver." << summary.stopped_by << " with " << summary.pending_boxes
-                      << " boxes unexplored (listed in " << (shown_dir / "pending.csv").string()
-                      << "); solutions may be missing; go on with: "
+            std::cout << "INCOMPLETE: stopped by solver." << summary.stopped_by
+                      << (lift_stopped ? " while lifting the solutions to R1 (the search is complete)"
+                                       : " with " + std::to_string(summary.pending_boxes) + " boxes unexplored (listed in " +
+                                             (shown_dir / "pending.csv").string() + ")")
+                      << "; solutions may be missing; go on with: "
                       << resume_command(args, ranks, shown_dir, checkpoint_path) << '\n';
     }
     if (result.stopped_by == solve::StopReason::Interrupted) {
-        std::cerr << "cdpr-dgp: interrupted by " << summary.stopped_by << " with " << summary.pending_boxes
-                  << " boxes unexplored; checkpoint written to " << checkpoint_path.string()
+        std::cerr << "cdpr-dgp: interrupted by " << summary.stopped_by
+                  << (lift_stopped ? " while lifting the solutions to R1 (the search is complete)"
+                                   : " with " + std::to_string(summary.pending_boxes) + " boxes unexplored")
+                  << "; checkpoint written to " << checkpoint_path.string()
                   << "; resume with: " << resume_command(args, ranks, shown_dir, checkpoint_path) << '\n';
         return kInterrupted;
     }

@@ -36,7 +36,10 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
     j["domain"] = {{"searched_canonical", box_json(run.names, run.searched_canonical)},
                    {"requested", box_json(run.names, run.requested)}};
     if (run.status != "complete")
-        j["pending"] = {{"boxes", run.pending_boxes}, {"file", "pending.csv"}, {"stopped_by", run.stopped_by}};
+        j["pending"] = {{"boxes", run.pending_boxes},
+                        {"file", "pending.csv"},
+                        {"stopped_by", run.stopped_by},
+                        {"stopped_in", run.stopped_in}};
     j["checkpoint"] = {{"file", run.checkpoint},
                        {"writes", run.checkpoint_writes},
                        {"bytes", run.checkpoint_bytes},

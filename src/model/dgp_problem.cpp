@@ -138,12 +138,20 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
 
 std::vector<solve::Solution> DgpProblem::lift(const std::vector<solve::Solution>& found,
                                               const solve::SearchOptions& options) const {
+    return *lift_until(found, options, {});
+}
+
+std::optional<std::vector<solve::Solution>> DgpProblem::lift_until(const std::vector<solve::Solution>& found,
+                                                                   const solve::SearchOptions& options,
+                                                                   const LiftStop& stop) const {
     const interval::ScopedFpState fp;
-    std::vector<solve::Solution> r1 = spec_.formulation == Formulation::R1 ? found : lift_to_r1(found, robot_, r1_, options);
+    std::optional<std::vector<solve::Solution>> r1 =
+        spec_.formulation == Formulation::R1 ? found : lift_to_r1(found, robot_, r1_, options, stop);
+    if (!r1) return std::nullopt;
     solve::Krawczyk krawczyk(r1_.tape);
     expr::Workspace w;
     r1_.tape.prepare(w);
-    return solve::merge_duplicate_roots(std::move(r1), [&](const Box& b) { return krawczyk.proves_unique(b, w); });
+    return solve::merge_duplicate_roots(std::move(*r1), [&](const Box& b) { return krawczyk.proves_unique(b, w); });
 }
 
 std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) const {

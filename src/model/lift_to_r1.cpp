@@ -54,11 +54,14 @@ std::optional<Solution> certify_root(const Solution& s, const CanonicalRobot& ro
 
 }  // namespace
 
-std::vector<Solution> lift_to_r1(const std::vector<Solution>& pose_solutions, const CanonicalRobot& robot,
-                                 const solve::System& r1, const solve::SearchOptions& options) {
+std::optional<std::vector<Solution>> lift_to_r1(const std::vector<Solution>& pose_solutions, const CanonicalRobot& robot,
+                                                const solve::System& r1, const solve::SearchOptions& options,
+                                                const LiftStop& stop) {
     solve::Search search(r1, options);
     solve::SolutionSet lifted;
+    std::uint64_t boxes = 0;
     for (const Solution& s : pose_solutions) {
+        if (stop && stop(boxes)) return std::nullopt;
         std::array<Interval, 3> tensions = {r1.domain[9], r1.domain[10], r1.domain[11]};
         if (enclose_tensions(robot, s.enclosure, tensions) != solve::FilterResult::Kept) continue;
         if (s.status == SolutionStatus::Certified)
@@ -70,7 +73,17 @@ std::vector<Solution> lift_to_r1(const std::vector<Solution>& pose_solutions, co
         for (int i = 0; i < 9; ++i) sound[i] = interval::intersect(s.enclosure[i], r1.domain[i]);
         for (int i = 0; i < 3; ++i) sound[9 + i] = tensions[i];
         if (sound.is_empty()) continue;
-        lifted.add(search.run(sound).solutions);
+        // The R1 search in pieces, so that a limit or a signal can stop it (depth first, as one run).
+        std::vector<Box> todo{sound};
+        while (!todo.empty()) {
+            if (stop && stop(boxes)) return std::nullopt;
+            const Box box = todo.back();
+            todo.pop_back();
+            solve::SearchResult r = search.run(box, kLiftChunk);
+            boxes += r.stats.boxes;
+            lifted.add(r.solutions);
+            todo.insert(todo.end(), r.residual.begin(), r.residual.end());  // its back is the next box
+        }
     }
     return lifted.sorted();
 }

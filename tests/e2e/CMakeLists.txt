@@ -39,6 +39,10 @@ endforeach()
 add_test(NAME "e2e: progress in a log every 10 s" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_progress_log.py
          $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
 set_tests_properties("e2e: progress in a log every 10 s" PROPERTIES TIMEOUT 600)
+# The lift after the search obeys max_boxes; --resume finishes it.
+add_test(NAME "e2e: a limit stops the lift, resume finishes it" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_lift_limits.py
+         $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
+set_tests_properties("e2e: a limit stops the lift, resume finishes it" PROPERTIES TIMEOUT 600)
 # No silent tension cap: the default finds an equilibrium above 2 |load|; a cap says so.
 add_test(NAME "e2e: no silent tension cap" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_tension_cap.py
          $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})

@@ -11,6 +11,7 @@
 #include "cdpr/model/canonical_robot.hpp"
 #include "cdpr/model/formulation.hpp"
 #include "cdpr/model/input_frame_check.hpp"
+#include "cdpr/model/lift_to_r1.hpp"
 #include "cdpr/model/pose_filter.hpp"
 #include "cdpr/model/stability.hpp"
 #include "cdpr/solve/search_options.hpp"
@@ -93,6 +94,9 @@ public:
     // that are one root reached from two boxes are merged (solve::merge_duplicate_roots).
     // `options`: the search's.
     std::vector<solve::Solution> lift(const std::vector<solve::Solution>& found, const solve::SearchOptions& options) const;
+    // The same, stoppable between pieces of work (lift_to_r1.hpp): nullopt when `stop` stopped it.
+    std::optional<std::vector<solve::Solution>> lift_until(const std::vector<solve::Solution>& found,
+                                                           const solve::SearchOptions& options, const LiftStop& stop) const;
 
     // Maps an R1 solution (canonical frame, from lift) to the input frame, re-proving a certified
     // one there on the user's numbers (its enclosure is then the box so proved); nullopt when its

@@ -13,6 +13,9 @@
 //   search on the sound 12-box, which proves a spurious root's box empty, certifies, or leaves
 //   uncertain boxes. Either way nothing is reported that R1 did not confirm.
 // Two pose solutions that lift to the same R1 solution are reported once (SolutionSet).
+#include <cstdint>
+#include <functional>
+#include <optional>
 #include <vector>
 
 #include "cdpr/model/canonical_robot.hpp"
@@ -22,9 +25,16 @@
 
 namespace cdpr::model {
 
+// Called between pieces of the lift's work (at most kLiftChunk bisections) with the boxes its R1
+// searches have processed so far; true stops the lift (a limit or a signal).
+using LiftStop = std::function<bool(std::uint64_t boxes)>;
+inline constexpr std::uint64_t kLiftChunk = 1000;
+
 // `r1`: the R1 system of the same robot (its domain bounds the tensions); `options`: those of
-// the search (epsilon decides when an R1 box is left uncertain).
-std::vector<solve::Solution> lift_to_r1(const std::vector<solve::Solution>& pose_solutions, const CanonicalRobot& robot,
-                                        const solve::System& r1, const solve::SearchOptions& options);
+// the search (epsilon decides when an R1 box is left uncertain). nullopt when `stop` (may be
+// empty) stopped it.
+std::optional<std::vector<solve::Solution>> lift_to_r1(const std::vector<solve::Solution>& pose_solutions,
+                                                       const CanonicalRobot& robot, const solve::System& r1,
+                                                       const solve::SearchOptions& options, const LiftStop& stop = {});
 
 }  // namespace cdpr::model
