@@ -2,7 +2,7 @@
 # of 3-3 Cable-Driven Parallel Robots by Interval Analysis: Preliminary Results" (Table 1).
 # Expected: 6 equilibria with all cable tensions positive (10 real solutions in all).
 # Exact platform data (the paper prints them rounded): b2' = [sqrt 2, 0, 0],
-# b3' = [sqrt 2 / 2, sqrt 2 / 2, 1], g' = [sqrt 2 / 2, sqrt 2 / 2, 0]; see seed/EXAMPLES.md.
+# b3' = [sqrt 2 / 2, sqrt 2 / 2, 1], g' = [sqrt 2 / 2, sqrt 2 / 2, 0].
 robot:
   base: [[0, 0, 0], [10, 0, 0], [0, 12, 0]]            # A1..A3, base frame (m)
   platform: [[0, 0, 0], [1.4142135623730951, 0, 0], [0.7071067811865476, 0.7071067811865476, 1]]  # B1'..B3' (m)

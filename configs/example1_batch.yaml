@@ -1,6 +1,6 @@
 # Example 1's robot for a 2 x 2 grid of cable lengths around the paper's [7.5, 10.0, 9.5]: an
-# instance batch (README "Instance batches"), and the harder case of scripts/bench-parallel
-# (about 7 s serially here, where Example 1 alone takes 1.7 s).
+# instance batch (docs/user-guide.md, "Instance batches"), and the harder case of
+# scripts/bench-parallel: 4 instances, about 4 times the boxes of Example 1 alone.
 robot:
   base: [[0, 0, 0], [10, 0, 0], [0, 12, 0]]            # A1..A3, base frame (m)
   platform: [[0, 0, 0], [1.4142135623730951, 0, 0], [0.7071067811865476, 0.7071067811865476, 1]]  # B1'..B3' (m)

@@ -3,7 +3,7 @@
 # Expected: 5 equilibria with all cable tensions positive (26 real solutions in all).
 # The platform and G' of Example 1 scaled by 7 (exact values; the paper prints them rounded,
 # and its "4.98" is a misprint of 4.95): b2' = [7 sqrt 2, 0, 0],
-# b3' = [7 sqrt 2 / 2, 7 sqrt 2 / 2, 7], g' = [7 sqrt 2 / 2, 7 sqrt 2 / 2, 0]; see seed/EXAMPLES.md.
+# b3' = [7 sqrt 2 / 2, 7 sqrt 2 / 2, 7], g' = [7 sqrt 2 / 2, 7 sqrt 2 / 2, 0].
 robot:
   base: [[0, 0, 0], [10, 0, 0], [0, 12, 0]]            # A1..A3, base frame (m)
   platform: [[0, 0, 0], [9.899494936611665, 0, 0], [4.949747468305833, 4.949747468305833, 7]]  # B1'..B3' (m)

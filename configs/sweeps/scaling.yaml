@@ -1,8 +1,8 @@
 # Strong scaling and the job size on this machine: scripts/sweep configs/sweeps/scaling.yaml
-# (about 5 minutes on the 2-core development VM). K = 1 is the serial solver, K >= 2 a master and
+# (94 runs). K = 1 is the serial solver, K >= 2 a master and
 # K - 1 workers; K = 3 is one worker per core here (the master sleeps while it waits).
 # Then: scripts/plot results/sweeps/scaling/sweep.csv, and scripts/trace-model on the runs of the
-# set `model` (README.md, "Benchmarks and scaling").
+# set `model` (docs/scaling.md).
 output: results/sweeps/scaling
 repetitions: 5
 timeout_s: 300
