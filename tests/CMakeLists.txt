@@ -26,3 +26,6 @@ cdpr_unit_tests(solve solve/test_search.cpp solve/test_solution_set.cpp solve/te
 cdpr_unit_tests(model model/test_units.cpp model/test_input_frame_check.cpp model/test_r1.cpp model/test_known_equilibrium.cpp model/test_stability.cpp model/test_formulations.cpp)
 cdpr_unit_tests(parallel parallel/test_job_coverage.cpp parallel/test_checkpoint.cpp)
 target_link_libraries(test_parallel PRIVATE Boost::serialization)
+
+# The documentation's configs and commands (tests/docs/test_docs.py).
+add_subdirectory(docs)
