@@ -12,9 +12,9 @@ void ProgressLine::report(const solve::Progress& p) {
     if (!enabled_) return;
     char workers[48] = "";
     if (p.busy_workers > 0) std::snprintf(workers, sizeof workers, " | busy workers %zu", p.busy_workers);
-    std::fprintf(stderr, "%sboxes %llu | pending %zu%s | solutions %zu | elapsed %.1f s%s", tty_ ? "\r" : "",
-                 static_cast<unsigned long long>(p.boxes), p.pending, workers, p.solutions, p.elapsed_s,
-                 tty_ ? "\033[K" : "\n");
+    std::fprintf(stderr, "%sboxes %llu | pending %zu (volume left %.2g)%s | solutions %zu | elapsed %.1f s%s",
+                 tty_ ? "\r" : "", static_cast<unsigned long long>(p.boxes), p.pending, p.volume_left, workers,
+                 p.solutions, p.elapsed_s, tty_ ? "\033[K" : "\n");
     std::fflush(stderr);
     shown_ = true;
 }

@@ -1,5 +1,7 @@
 #include "cdpr/parallel/master.hpp"
 
+#include "cdpr/solve/volume_share.hpp"
+
 #include <boost/mpi/packed_oarchive.hpp>
 #include <algorithm>
 #include <chrono>
@@ -184,6 +186,10 @@ ParallelResult run_master(const mpi::communicator& comm, const std::vector<const
             solve::Progress p{boxes_before + boxes_done, list.size(), solutions_so_far(), seconds_since(t0)};
             p.busy_workers = 0;
             for (int w = 1; w <= workers; ++w) p.busy_workers += in_flight[w] > 0;
+            double left = 0.0;  // the list and the jobs out, each instance's domain counting 1
+            for (const Item& i : list) left += solve::volume_share(systems[i.instance]->domain, i.box);
+            for (const auto& [id, i] : in_flight_items) left += solve::volume_share(systems[i.instance]->domain, i.box);
+            p.volume_left = left / static_cast<double>(systems.size());
             control.on_progress(p);
         }
         if (control.on_checkpoint && stopped_by == StopReason::None && seconds_since(t0) >= next_checkpoint) {

@@ -1,5 +1,7 @@
 #include "cdpr/solve/serial_driver.hpp"
 
+#include "cdpr/solve/volume_share.hpp"
+
 #include <algorithm>
 #include <chrono>
 
@@ -63,8 +65,13 @@ BatchResult SerialDriver::run_batch(std::vector<DriveState> starts, const DriveC
             for (auto it = sr.residual.begin(); it != sr.residual.end(); ++it) boxes.push_back(*it);
             if (control.on_progress && elapsed() >= next_report) {
                 next_report = elapsed() + control.progress_interval_s;
-                control.on_progress(Progress{boxes_before + boxes_done, boxes.size() + later_boxes,
-                                             solutions_finished + found.size(), elapsed()});
+                Progress p{boxes_before + boxes_done, boxes.size() + later_boxes, solutions_finished + found.size(), elapsed()};
+                double left = 0.0;  // over all instances, each domain counting 1
+                for (const interval::Box& b : boxes) left += volume_share(systems_[k]->domain, b);
+                for (std::size_t j = k + 1; j < starts.size(); ++j)
+                    for (const interval::Box& b : starts[j].boxes) left += volume_share(systems_[j]->domain, b);
+                p.volume_left = left / static_cast<double>(starts.size());
+                control.on_progress(p);
             }
             if (control.on_checkpoint && elapsed() >= next_checkpoint) {
                 control.on_checkpoint(states());

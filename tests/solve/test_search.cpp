@@ -6,6 +6,7 @@
 
 #include "cdpr/solve/search.hpp"
 #include "cdpr/solve/serial_driver.hpp"
+#include "cdpr/solve/volume_share.hpp"
 
 #include <cfenv>
 #if defined(__SSE__) || defined(__x86_64__)
@@ -131,6 +132,27 @@ TEST_CASE("the serial driver stops at a box limit and keeps the unexplored boxes
     const auto rest = driver.run({r.pending, {}, {}});
     CHECK(rest.complete());
     CHECK(rest.solutions.size() + r.solutions.size() == 2);
+}
+
+TEST_CASE("the progress reports the domain's volume left, falling to what the pending boxes cover", "[solve]") {
+    const solve::System s = circle_line();
+    interval::Box half = s.domain;
+    half[0] = {s.domain[0].lo(), s.domain[0].mid()};
+    half[1] = {s.domain[1].mid(), s.domain[1].hi()};
+    CHECK(solve::volume_share(s.domain, s.domain) == 1.0);
+    CHECK(solve::volume_share(s.domain, half) == 0.25);
+
+    solve::SerialDriver driver(s, {});
+    solve::DriveControl control;
+    control.progress_interval_s = 0.0;  // a report after every chunk
+    std::vector<double> left;
+    control.on_progress = [&](const solve::Progress& p) { left.push_back(p.volume_left); };
+    const auto r = driver.run({{s.domain}, {}, {}}, control, 1);
+    REQUIRE(r.complete());
+    REQUIRE(left.size() >= 2);
+    CHECK(left.front() < 1.0);
+    CHECK(left.back() == 0.0);  // nothing pending at the last report
+    for (std::size_t i = 1; i < left.size(); ++i) CHECK(left[i] <= left[i - 1]);
 }
 
 TEST_CASE("a certified solution's unique region holds that solution only", "[solve]") {

@@ -38,6 +38,7 @@ struct Progress {
     std::size_t solutions = 0;
     double elapsed_s = 0.0;
     std::size_t busy_workers = 0;  // distributed runs only
+    double volume_left = 1.0;      // share of the domains' volume still to search (volume_share.hpp)
 };
 
 struct DriveControl {
