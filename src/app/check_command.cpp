@@ -17,9 +17,9 @@ std::vector<model::DgpProblem> make_problems(const io::Config& config) {
         } catch (const std::invalid_argument& e) {
             if (!config.batch) throw io::ConfigError(config.locate(e.what()));
             const auto& l = config.lengths[k];
-            char where[160];
-            std::snprintf(where, sizeof where, "cables.batch: instance %zu (lengths %g, %g, %g): ", k, l[0], l[1], l[2]);
-            throw io::ConfigError(config.locate(where + std::string(e.what())));
+            const std::string where = "cables.batch: instance " + std::to_string(k) + " (lengths " + io::shortest(l[0]) +
+                                      ", " + io::shortest(l[1]) + ", " + io::shortest(l[2]) + "): ";
+            throw io::ConfigError(config.locate(where + e.what()));
         }
     }
     return out;

@@ -1,5 +1,7 @@
 #include "cdpr/io/config.hpp"
 
+#include "cdpr/io/shortest_number.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -7,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cdpr/io/shortest_number.hpp"
 #include "yaml_field.hpp"
 #include "yaml_to_json.hpp"
 
@@ -199,7 +202,7 @@ void read_solver(const YamlField& solver, Config& c) {
     }
     auto ratio = [](const YamlField& f) {
         const double r = f.positive_number();
-        if (!(r < 1.0)) f.fail("must be a number in (0, 1), got " + std::to_string(r));
+        if (!(r < 1.0)) f.fail("must be a number in (0, 1), got " + shortest(r));
         return r;
     };
     if (auto f = solver.optional("hc4_ratio")) c.options.hc4_ratio = ratio(*f);
