@@ -341,10 +341,8 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         if (first.tension_capped() || summary.stats.beyond_cap > 0)
             std::cout << (first.tension_capped() ? "Tensions capped at " + io::shortest(first.tension_max()) + " N (search.tension_max): "
                                                  : std::string("Tensions capped by search.domain: "))
-                      << summary.stats.beyond_cap
-                      << " boxes were discarded because every pose in them needs a tension above a cap; equilibria "
-                         "beyond the cap are not searched (0 does not prove there are none: solve without "
-                         "search.tension_max to know).\n";
+                      << "equilibria needing more are not searched; " << summary.stats.beyond_cap
+                      << (summary.stats.beyond_cap == 1 ? " box was" : " boxes were") << " discarded for needing more.\n";
         std::cout << line << '\n';
         if (result.stopped_by == solve::StopReason::MaxTime || result.stopped_by == solve::StopReason::MaxBoxes)
             std::cout << "INCOMPLETE: stopped by solver." << summary.stopped_by

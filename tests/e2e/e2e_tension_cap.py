@@ -71,8 +71,10 @@ def main():
                 failures.append(f"capped: formulation {summary['formulation']}")
             lines = r.stdout.strip().splitlines()
             discarded = summary["stats"]["discarded_beyond_cap"]
-            want = f"Tensions capped at {cap} N (search.tension_max): {discarded} boxes were discarded"
-            if len(lines) < 2 or not lines[-2].startswith(want):
+            box = "box was" if discarded == 1 else "boxes were"
+            want = (f"Tensions capped at {cap} N (search.tension_max): equilibria needing more are not searched; "
+                    f"{discarded} {box} discarded for needing more.")
+            if len(lines) < 2 or lines[-2] != want:
                 failures.append(f"capped: want a line starting {want!r}, got {lines[-2:]}")
             print(f"  capped at {cap} N: {len(rows)} equilibria, {discarded} boxes discarded beyond the cap")
     finish(failures)
