@@ -112,6 +112,9 @@ else()
   add_test(NAME "e2e mpi: sweep, rerun, plot and trace-model"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_sweep.py $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
   set_tests_properties("e2e mpi: sweep, rerun, plot and trace-model" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  # scripts/run-example with a stub cmake: what it builds, what it prints where, a failing build.
+  add_test(NAME "e2e mpi: scripts/run-example builds the solver alone, quietly"
+           COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_run_example.py $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
 endif()
 
 # scripts/plot_poses on a solved Example 2 (skipped, exit 77, when its Python environment
