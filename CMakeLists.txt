@@ -38,7 +38,36 @@ add_custom_target(cdpr_git_commit
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/cdpr/git_commit.hpp
   COMMENT "Recording the git commit")
 
+include(GNUInstallDirs)
 add_subdirectory(src)
+
+# cmake --install build --prefix P: the binary and its launcher in P/bin, the other scripts and
+# the example configs in P/share/cdpr-dgp, and the core library (cdpr_core, no MPI) with its
+# headers and a CMake package: find_package(cdpr_dgp) gives the target cdpr_dgp::core.
+install(TARGETS cdpr-dgp)
+install(PROGRAMS scripts/mpirun-cdpr TYPE BIN)
+set(_cdpr_scripts ${CMAKE_INSTALL_DATADIR}/cdpr-dgp/scripts)
+install(PROGRAMS scripts/sweep scripts/plot scripts/plot_poses scripts/population scripts/trace-model
+        DESTINATION ${_cdpr_scripts})
+install(FILES scripts/cdpr_paths.py scripts/equilibrium_check.py scripts/venv_setup.py scripts/requirements.txt
+        DESTINATION ${_cdpr_scripts})
+# Tells cdpr_paths.py it is an installed copy, and where bin/ is from there.
+file(RELATIVE_PATH _cdpr_bindir ${CMAKE_INSTALL_FULL_DATADIR}/cdpr-dgp/scripts ${CMAKE_INSTALL_FULL_BINDIR})
+file(CONFIGURE OUTPUT generated/cdpr_installed.py CONTENT "BINDIR = \"${_cdpr_bindir}\"\n")
+install(FILES ${PROJECT_BINARY_DIR}/generated/cdpr_installed.py DESTINATION ${_cdpr_scripts})
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cdpr-dgp/configs)
+# The headers of cdpr_core; those of the MPI layer (cdpr_parallel, not installed) are left out.
+install(DIRECTORY include/cdpr TYPE INCLUDE
+        PATTERN master.hpp EXCLUDE PATTERN worker.hpp EXCLUDE PATTERN message_wait.hpp EXCLUDE)
+set(_cdpr_package ${CMAKE_INSTALL_LIBDIR}/cmake/cdpr_dgp)
+install(TARGETS cdpr_core EXPORT cdpr_dgpTargets)
+install(EXPORT cdpr_dgpTargets NAMESPACE cdpr_dgp:: DESTINATION ${_cdpr_package})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/cdpr_dgpConfig.cmake.in cdpr_dgpConfig.cmake INSTALL_DESTINATION ${_cdpr_package})
+write_basic_package_version_file(cdpr_dgpConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/cdpr_dgpConfig.cmake ${PROJECT_BINARY_DIR}/cdpr_dgpConfigVersion.cmake
+        DESTINATION ${_cdpr_package})
+
 if(CDPR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

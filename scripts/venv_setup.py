@@ -1,19 +1,20 @@
 """The Python environment of the scripts in this folder (plot_poses, sweep, plot).
 
 ensure(prog, modules, argv) returns when every module of `modules` can be imported. Otherwise it
-creates a virtual environment (.venv/ at the repository root, or $CDPR_VENV) with python3 -m venv,
-installs scripts/requirements.txt into it with pip (once: a marker file remembers which
-requirements were installed, so a changed requirements.txt is installed again), and runs the
-calling script again with the venv's Python and the same arguments. When that cannot be done it
-prints the reason and exits with EXIT_NO_ENVIRONMENT (3).
+creates a virtual environment ($CDPR_VENV, else cdpr_paths.VENV: .venv/ at the repository root)
+with python3 -m venv, installs scripts/requirements.txt into it with pip (once: a marker file
+remembers which requirements were installed, so a changed requirements.txt is installed again),
+and runs the calling script again with the venv's Python and the same arguments. When that
+cannot be done it prints the reason and exits with EXIT_NO_ENVIRONMENT (3).
 """
 import importlib.util
 import os
 import subprocess
 import sys
 
+from cdpr_paths import VENV
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
 REQUIREMENTS = os.path.join(HERE, "requirements.txt")
 EXIT_NO_ENVIRONMENT = 3
 
@@ -26,7 +27,7 @@ def _fail(prog, message):
 def ensure(prog, modules, argv):
     if all(importlib.util.find_spec(m) is not None for m in modules):
         return
-    venv = os.path.abspath(os.environ.get("CDPR_VENV", os.path.join(ROOT, ".venv")))
+    venv = os.path.abspath(os.environ.get("CDPR_VENV", VENV))
     python = os.path.join(venv, "bin", "python")
     if os.path.abspath(sys.prefix) == venv:
         _fail(prog, f"{', '.join(modules)} missing from {venv} although it was set up; remove that folder and retry")

@@ -28,9 +28,18 @@ add_library(cdpr_core
   solve/shaving_contractor.cpp
   solve/solution_set.cpp
 )
-target_include_directories(cdpr_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated)
-add_dependencies(cdpr_core cdpr_git_commit)  # generated/cdpr/git_commit.hpp, for io/provenance.cpp
+target_include_directories(cdpr_core
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${PROJECT_BINARY_DIR}/generated)  # build_info.hpp, git_commit.hpp: io/provenance.cpp's alone
+add_dependencies(cdpr_core cdpr_git_commit)
 target_link_libraries(cdpr_core PUBLIC Eigen3::Eigen)
+# Installed as cdpr_dgp::core (CMakeLists.txt). Its users compile the inline interval code of its
+# headers, so they need the project's floating-point flags too, and a sanitized build's runtime.
+set_target_properties(cdpr_core PROPERTIES EXPORT_NAME core)
+target_compile_options(cdpr_core INTERFACE -ffp-contract=off -fno-fast-math)
+if(CDPR_SANITIZE)
+  target_link_options(cdpr_core INTERFACE -fsanitize=address,undefined)
+endif()
 
 # io layer: config loading and result writers (the only place YAML and JSON appear).
 target_sources(cdpr_core PRIVATE
