@@ -54,6 +54,9 @@ set_tests_properties("e2e: epsilon 1e-15 ends" PROPERTIES TIMEOUT 600)
 add_test(NAME "e2e: robot population subset" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_population.py
          $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
 set_tests_properties("e2e: robot population subset" PROPERTIES TIMEOUT 1200)
+# scripts/mpirun-cdpr's command lines for Open MPI, MPICH and srun in SLURM, with stub launchers.
+add_test(NAME "e2e: launcher command lines (Open MPI, MPICH, SLURM)" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_launcher.py
+         $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR}/scripts/mpirun-cdpr ${PROJECT_SOURCE_DIR}/configs/example1.yaml)
 add_test(NAME "e2e: solutions checker" COMMAND ${Python3_EXECUTABLE} ${_e2e}/test_check_solutions.py
          ${_e2e}/expected_example1.txt)
 
