@@ -31,7 +31,7 @@ add_library(cdpr_core
 target_include_directories(cdpr_core
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_BINARY_DIR}/generated)  # build_info.hpp, git_commit.hpp: io/provenance.cpp's alone
-add_dependencies(cdpr_core cdpr_git_commit)
+add_dependencies(cdpr_core cdpr_git_commit)  # generated/cdpr/git_commit.hpp
 target_link_libraries(cdpr_core PUBLIC Eigen3::Eigen)
 # Installed as cdpr_dgp::core (CMakeLists.txt). Its users compile the inline interval code of its
 # headers, so they need the project's floating-point flags too, and a sanitized build's runtime.
