@@ -62,6 +62,9 @@ set_tests_properties("e2e: epsilon 1e-15 ends" PROPERTIES TIMEOUT 600)
 add_test(NAME "e2e: robot population subset" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_population.py
          $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
 set_tests_properties("e2e: robot population subset" PROPERTIES TIMEOUT 1200)
+# scripts/mpirun-cdpr's command lines for Open MPI, MPICH and srun in SLURM, with stub launchers.
+add_test(NAME "e2e: launcher command lines (Open MPI, MPICH, SLURM)" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_launcher.py
+         $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR}/scripts/mpirun-cdpr ${PROJECT_SOURCE_DIR}/configs/example1.yaml)
 add_test(NAME "e2e: solutions checker" COMMAND ${Python3_EXECUTABLE} ${_e2e}/test_check_solutions.py
          ${_e2e}/expected_example1.txt)
 
@@ -120,6 +123,9 @@ else()
   add_test(NAME "e2e mpi: sweep, rerun, plot and trace-model"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_sweep.py $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
   set_tests_properties("e2e mpi: sweep, rerun, plot and trace-model" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  # scripts/run-example with a stub cmake: what it builds, what it prints where, a failing build.
+  add_test(NAME "e2e mpi: scripts/run-example builds the solver alone, quietly"
+           COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_run_example.py $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
 endif()
 
 # scripts/plot_poses on a solved Example 2 (skipped, exit 77, when its Python environment
