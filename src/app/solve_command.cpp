@@ -339,10 +339,10 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
                       config.batch ? (" over " + std::to_string(problems.size()) + " instances").c_str() : "",
                       summary.total_s, static_cast<unsigned long long>(summary.stats.boxes), shown_dir.string().c_str());
         if (first.tension_capped() || summary.stats.beyond_cap > 0)
-            std::cout << (first.tension_capped() ? "Tensions capped at " + io::shortest(first.tension_max()) + " N (search.tension_max): "
-                                                 : std::string("Tensions capped by search.domain: "))
-                      << "equilibria needing more are not searched; " << summary.stats.beyond_cap
-                      << (summary.stats.beyond_cap == 1 ? " box was" : " boxes were") << " discarded for needing more.\n";
+            std::cout << (first.tension_capped() ? "Tension cap " + io::shortest(first.tension_max()) + " N (search.tension_max): "
+                                                 : std::string("Tension caps in search.domain: "))
+                      << summary.stats.beyond_cap << (summary.stats.beyond_cap == 1 ? " box" : " boxes")
+                      << " discarded for needing more.\n";
         std::cout << line << '\n';
         if (result.stopped_by == solve::StopReason::MaxTime || result.stopped_by == solve::StopReason::MaxBoxes)
             std::cout << "INCOMPLETE: stopped by solver." << summary.stopped_by

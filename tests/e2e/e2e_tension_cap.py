@@ -49,7 +49,7 @@ def main():
                 failures.append(f"default: the known equilibrium (tau1 {known[9]:.3f} N) is not among {len(rows)} solutions")
             if summary["formulation"] != {"used": "R3", "chosen_by": "default: no tension cap, R3"}:
                 failures.append(f"default: formulation {summary['formulation']}")
-            if "Tensions capped" in r.stdout:
+            if "Tension cap" in r.stdout:
                 failures.append(f"default: a cap line without a cap: {r.stdout.strip().splitlines()[-2:]}")
             count = len(rows)
             print(f"  default: {count} equilibria, the known one among them, {summary['formulation']}")
@@ -71,9 +71,8 @@ def main():
                 failures.append(f"capped: formulation {summary['formulation']}")
             lines = r.stdout.strip().splitlines()
             discarded = summary["stats"]["discarded_beyond_cap"]
-            box = "box was" if discarded == 1 else "boxes were"
-            want = (f"Tensions capped at {cap} N (search.tension_max): equilibria needing more are not searched; "
-                    f"{discarded} {box} discarded for needing more.")
+            box = "box" if discarded == 1 else "boxes"
+            want = f"Tension cap {cap} N (search.tension_max): {discarded} {box} discarded for needing more."
             if len(lines) < 2 or lines[-2] != want:
                 failures.append(f"capped: want a line starting {want!r}, got {lines[-2:]}")
             print(f"  capped at {cap} N: {len(rows)} equilibria, {discarded} boxes discarded beyond the cap")
