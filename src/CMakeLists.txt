@@ -17,6 +17,7 @@ add_library(cdpr_core
   model/pose_filter.cpp
   model/robot.cpp
   model/stability.cpp
+  model/tension_direction_filter.cpp
   model/tension_filter.cpp
   model/tension_recovery.cpp
   solve/bisector.cpp

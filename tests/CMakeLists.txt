@@ -9,7 +9,9 @@ function(cdpr_unit_tests layer)
   add_executable(test_${layer} ${ARGN} $<TARGET_OBJECTS:cdpr_test_main>)
   target_link_libraries(test_${layer} PRIVATE cdpr_core Catch2::Catch2)
   target_compile_definitions(test_${layer} PRIVATE CDPR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  catch_discover_tests(test_${layer} TEST_PREFIX "${layer}: ")
+  # --warn NoTests: a test whose name the command line cannot select (a ";" splits it in CTest)
+  # fails instead of passing with no test run.
+  catch_discover_tests(test_${layer} TEST_PREFIX "${layer}: " EXTRA_ARGS --warn NoTests)
 endfunction()
 
 cdpr_unit_tests(interval interval/test_interval.cpp interval/test_projections.cpp interval/test_itf1788.cpp)
@@ -24,7 +26,7 @@ target_compile_definitions(test_io PRIVATE CDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR
 add_subdirectory(e2e)
 add_subdirectory(install)
 cdpr_unit_tests(solve solve/test_search.cpp solve/test_solution_set.cpp solve/test_krawczyk.cpp)
-cdpr_unit_tests(model model/test_units.cpp model/test_input_frame_check.cpp model/test_r1.cpp model/test_known_equilibrium.cpp model/test_stability.cpp model/test_formulations.cpp model/test_tension_filter.cpp)
+cdpr_unit_tests(model model/test_units.cpp model/test_input_frame_check.cpp model/test_r1.cpp model/test_known_equilibrium.cpp model/test_stability.cpp model/test_formulations.cpp model/test_tension_filter.cpp model/test_tension_direction_filter.cpp)
 cdpr_unit_tests(parallel parallel/test_job_coverage.cpp parallel/test_checkpoint.cpp)
 target_link_libraries(test_parallel PRIVATE Boost::serialization)
 

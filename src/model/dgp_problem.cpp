@@ -12,6 +12,7 @@
 #include "cdpr/model/lift_to_r1.hpp"
 #include "cdpr/model/platform_pose.hpp"
 #include "cdpr/model/pose_filter.hpp"
+#include "cdpr/model/tension_direction_filter.hpp"
 #include "cdpr/model/tension_filter.hpp"
 #include "cdpr/solve/krawczyk.hpp"
 #include "cdpr/solve/solution_set.hpp"
@@ -118,7 +119,11 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
                                         ": the bounds leave nothing to search (lower > upper, or outside the reach of the cable)");
     r1_ = build_r1(robot_, canonical);
     const std::array<double, 3> cap{canonical[9].hi(), canonical[10].hi(), canonical[11].hi()};
-    r1_.box_filter = [robot = robot_, cap](Box& b) { return contract_tensions(robot, b, cap); };
+    r1_.box_filter = [robot = robot_, cap, directions = TensionDirectionFilter(robot_)](Box& b) {
+        const solve::FilterResult f = contract_tensions(robot, b, cap);
+        if (f != solve::FilterResult::Kept || b.bounded()) return f;
+        return directions.contract(b) ? f : solve::FilterResult::Empty;  // tensions unbounded: no cap
+    };
     const Formulation f = spec.formulation;
     if (f == Formulation::R1) {
         system_ = build_r1(robot_, canonical, spec.redundant_equations);

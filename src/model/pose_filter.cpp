@@ -18,7 +18,7 @@ struct PoseBoxFilter::Equilibrium {
 };
 
 PoseBoxFilter::PoseBoxFilter(const CanonicalRobot& robot, const std::array<Interval, 3>& tension_range, PoseFilter kind)
-    : robot_(robot), range_(tension_range) {
+    : robot_(robot), range_(tension_range), directions_(robot) {
     if (kind == PoseFilter::Equilibrium) equilibrium_ = std::make_shared<const Equilibrium>(robot, Box(12));
 }
 
@@ -28,6 +28,10 @@ solve::FilterResult PoseBoxFilter::operator()(Box& pose) const {
     for (int i = 0; i < 3; ++i) y[9 + i] = range_[i];
     const solve::FilterResult fit = contract_tensions(robot_, y, {range_[0].hi(), range_[1].hi(), range_[2].hi()});
     if (fit != solve::FilterResult::Kept) return fit;
+    if (!y.bounded()) {
+        if (!directions_.contract(y)) return solve::FilterResult::Empty;
+        for (int i = 0; i < 9; ++i) pose[i] = y[i];
+    }
     if (!equilibrium_) return fit;
     // One workspace per thread: the filter is const and may be shared by several searches.
     thread_local expr::Workspace w;

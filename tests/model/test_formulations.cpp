@@ -74,7 +74,7 @@ void check_formulations_agree(const model::ProblemSpec& spec) {
 
 }  // namespace
 
-TEST_CASE("R2 and R3 equations vanish at equilibria; (11f') is -(15)", "[model][formulations]") {
+TEST_CASE("R2 and R3 equations vanish at equilibria, and (11f') is -(15)", "[model][formulations]") {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> u(-5.0, 5.0);
     int cases = 0;
@@ -95,7 +95,7 @@ TEST_CASE("R2 and R3 equations vanish at equilibria; (11f') is -(15)", "[model][
         }
         // The tensions come back from the pose alone.
         const auto tau = model::recover_tensions(p.canonical(), y.data());
-        for (int i = 0; i < 3; ++i) CHECK(tau[i] == Approx(known->pose[9 + i]).epsilon(1e-9));
+        for (int i = 0; i < 3; ++i) CHECK(tau[i] == Approx(y[9 + i]).epsilon(1e-9));  // canonical: units of |load|
         // Away from the equilibrium the equations are not all zero, and (11f') = -(15) anywhere.
         std::array<double, 9> q;
         for (double& v : q) v = u(rng);

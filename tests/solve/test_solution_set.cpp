@@ -42,7 +42,7 @@ TEST_CASE("the same certified solution found twice is reported once", "[solve]")
     CHECK(set.size() == 2);
 }
 
-TEST_CASE("touching uncertain boxes merge into their hull; certified regions absorb them", "[solve]") {
+TEST_CASE("touching uncertain boxes merge into their hull, and certified regions absorb them", "[solve]") {
     solve::SolutionSet set;
     set.add(uncertain(0.0, 1.0, 0.0, 1.0));
     set.add(uncertain(1.0, 2.0, 0.5, 1.5));  // touches the first
@@ -70,7 +70,7 @@ TEST_CASE("touching uncertain boxes merge into their hull; certified regions abs
     CHECK_FALSE(s2.covers(box2(0.8, 1.6, 1.8, 2.2)));
 }
 
-TEST_CASE("one root reached from two boxes is reported once; two roots stay two", "[solve]") {
+TEST_CASE("one root reached from two boxes is reported once, and two roots stay two", "[solve]") {
     // Roots of x^2 = 1e-12, y = x: (+-1e-6, +-1e-6). Krawczyk with the interval Jacobian decides.
     expr::Graph g;
     const auto x = expr::variable(g, 0), y = expr::variable(g, 1);

@@ -18,6 +18,7 @@
 
 #include "cdpr/interval/box.hpp"
 #include "cdpr/model/canonical_robot.hpp"
+#include "cdpr/model/tension_direction_filter.hpp"
 #include "cdpr/solve/system.hpp"
 
 namespace cdpr::model {
@@ -35,6 +36,7 @@ private:
     struct Equilibrium;  // R1's tape and its HC4 on (10a)-(10f)
     CanonicalRobot robot_;
     std::array<interval::Interval, 3> range_;
+    TensionDirectionFilter directions_;  // for a box whose tensions stay unbounded (no cap)
     std::shared_ptr<const Equilibrium> equilibrium_;  // null for PoseFilter::Tensions; shared by copies
 };
 
