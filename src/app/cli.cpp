@@ -39,7 +39,8 @@ Options:
   --formulation F     The equation set to solve (overrides solver.formulation): R1 (pose and
                       tensions, 12 unknowns), R2 (tensions eliminated by Cramer's rule) or R3
                       (minors of the equilibrium matrix), both 9 pose unknowns. All three give
-                      the same solutions, certified on R1; the solving time differs.
+                      the same solutions, certified on R1; the solving time differs. Default:
+                      R1 when every tension is capped (search.tension_max), else R3.
   --bisections-per-job N
                       solve under mpirun: each job a worker runs is N bisections of one box
                       (overrides parallel.bisections_per_job; default 10000).
@@ -71,7 +72,7 @@ Environment:
   CDPR_MPI=1|0        initialise MPI, or not; by default only under a launcher (mpirun, mpiexec,
                       srun): a process started by hand is the serial solver and skips MPI.
 
-The config keys are documented in README.md ("Configuration"); configs/example1.yaml and
+The config keys are documented in docs/user-guide.md ("Configuration"); configs/example1.yaml and
 configs/example2.yaml are the two examples of the paper.
 )";
 }

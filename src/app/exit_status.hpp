@@ -1,5 +1,5 @@
 #pragma once
-// The exit statuses of cdpr-dgp (README "Exit status").
+// The exit statuses of cdpr-dgp (docs/user-guide.md "Exit status").
 namespace cdpr::app {
 
 enum ExitStatus : int {

@@ -1,5 +1,5 @@
 // cdpr-dgp: the command line. Dispatches to the commands and turns every failure into one
-// line on stderr and an exit status (README "Exit status").
+// line on stderr and an exit status (docs/user-guide.md "Exit status").
 #include <boost/mpi/communicator.hpp>
 #include <boost/mpi/environment.hpp>
 #include <exception>

@@ -48,7 +48,7 @@ T moment_minor(const CanonicalRobot& r, const T* y, Lift lift, int pole) {
 // polynomials, bounded on every box. The price is extra roots where the tension system is
 // singular, which are not equilibria in general: the lift to R1 (lift_to_r1.hpp) rejects them,
 // and the tension filter keeps, rather than discards, the boxes where that system is singular.
-// On Example 2 such roots fill whole curves (README "Formulations"), which the pose filter's
+// On Example 2 such roots fill whole curves (docs/development.md "How the formulations are solved"), which the pose filter's
 // step 2 removes.
 //
 // The paper's rows (10a), (10d), (10e). With the pole at A1 = 0, m_1 = 0 and the system is

@@ -64,8 +64,8 @@ SHRINK = {
     "scripts/test": (f"scripts/test {QUICK_TEST}", "one quick test, not the suite that holds this test"),
     "(cd build && ctest --output-on-failure)":
         (f"(cd build && ctest --output-on-failure {QUICK_TEST})", "one quick test, not the whole suite"),
-    "scripts/population --count 200 --seed 2 --formulations R1 R3 --tensions none 2 10 100 --cap 10":
-        ("scripts/population --count 2 --seed 2 --formulations R1 R3 --tensions none 2 10 100 --cap 10", "2 robots, not 200"),
+    "scripts/population --count 200 --seed 2 --formulations R1 R3 --tensions none 2 100 --cap 10":
+        ("scripts/population --count 2 --seed 2 --formulations R1 R3 --tensions none 2 100 --cap 10", "2 robots, not 200"),
     "scripts/sweep configs/sweeps/scaling.yaml":
         ("scripts/sweep configs/sweeps/scaling.yaml --repetitions 1", "1 repetition: 22 runs, not 94"),
     "scripts/sweep configs/sweeps/paper.yaml":

@@ -1,5 +1,5 @@
 #pragma once
-// The YAML configuration of one run (README "Configuration"), loaded with full validation.
+// The YAML configuration of one run (docs/user-guide.md "Configuration"), loaded with full validation.
 // Every error is a ConfigError whose message is one line: `<file>:<line>: <key path>: <what>`.
 #include <filesystem>
 #include <array>

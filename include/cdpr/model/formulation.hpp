@@ -25,7 +25,7 @@ solve::System build_system(Formulation f, const CanonicalRobot& robot, const int
 std::vector<std::string> equation_names(Formulation f, bool redundant, R2Tensions r2);
 
 // The equations HC4 revises when the config names none: all of R1's; for R2 and R3 only (5) and
-// (6), measured fastest (README "Formulations"): HC4 on the degree 4-5 minors prunes almost
+// (6), measured fastest (docs/performance.md "Formulations"): HC4 on the degree 4-5 minors prunes almost
 // nothing, as the paper found (Sec. 4.6); Newton uses them. With `redundant`, also the
 // redundant equations (they are there for HC4).
 std::vector<std::string> default_hc4_equations(Formulation f, bool redundant, R2Tensions r2);

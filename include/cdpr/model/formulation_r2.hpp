@@ -12,7 +12,7 @@
 namespace cdpr::model {
 
 // Which three rows give the tensions: Forces, (10a)-(10c), substituted into (10d)-(10f) as
-// (11d), (11e), (11f) (the default: measured 2.4-5x faster, README "Formulations"); Paper, the
+// (11d), (11e), (11f) (the default: measured 2.4-5x faster, docs/performance.md "Formulations"); Paper, the
 // paper's (10a), (10d), (10e), substituted into (10b), (10c), (10f) as (11b'), (11c'), (11f').
 enum class R2Tensions { Forces, Paper };
 

@@ -8,7 +8,7 @@
 //    times those tensions, which narrows the pose and may prove the box empty.
 // Sound: an equilibrium with tensions in range, in the box, satisfies both. Where the tension
 // system is singular step 1 narrows nothing, and the box is kept unless step 2 empties it.
-// Step 2 costs about 40 % more per box and prunes what the minors of R2 and R3 cannot (README
+// Step 2 costs about 40 % more per box and prunes what the minors of R2 and R3 cannot (docs/performance.md
 // "Formulations"): on Example 2, R3 494,119 -> 44,607 boxes, and R2, which with step 1 alone does
 // not finish (its cleared equations vanish on whole curves where the tension system is
 // singular), 54,615; on Example 1 it saves few boxes (R3 356,895 -> 330,903) and costs 0.5-0.7 s.

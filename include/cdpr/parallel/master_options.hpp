@@ -1,5 +1,5 @@
 #pragma once
-// How the master splits and hands out work (config section `parallel`, README).
+// How the master splits and hands out work (config section `parallel`, docs/user-guide.md).
 #include <cstddef>
 #include <cstdint>
 

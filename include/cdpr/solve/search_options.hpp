@@ -1,6 +1,6 @@
 #pragma once
 // The tunable parts of the search. Defaults are what measured fastest on the paper's examples
-// (see README "Performance" and tests/bench).
+// (see docs/performance.md and tests/bench).
 #include <cstdint>
 #include <string>
 
