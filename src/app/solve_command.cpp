@@ -224,9 +224,9 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     save(result.states());
 
     // Per instance: the solutions as R1 solutions (R2, R3: lifted) in the input frame, and the counts.
-    // After a complete search the lift obeys the run's limits and signals too: stopped, the run is
-    // incomplete or interrupted like a stopped search, and --resume (from the checkpoint just saved,
-    // which holds the whole search) lifts again.
+    // After a complete search this phase (the lift, the final check, stability) obeys the run's
+    // limits and signals too: stopped, the run is incomplete or interrupted like a stopped search,
+    // and --resume (from the checkpoint just saved, which holds the whole search) does it again.
     const bool search_complete = result.complete();
     const std::uint64_t search_boxes = result.stats().boxes - resumed_boxes;
     std::uint64_t lift_boxes = 0;  // of the instances lifted so far
@@ -248,23 +248,28 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         }
         return result.stopped_by != solve::StopReason::None;
     };
-    bool lift_stopped = false;
+    bool report_stopped = false;
     std::vector<std::vector<model::ReportedSolution>> solutions(problems.size());
     for (std::size_t k = 0; k < problems.size(); ++k) {
         solve::DriveResult& r = result.instances[k];
         lifting = k;
         std::optional<std::vector<solve::Solution>> lifted;
-        if (!lift_stopped) {
+        if (!report_stopped) {
             instance_boxes = 0;
             lifted = search_complete ? problems[k].lift_until(r.solutions, config.options, stop_lift)
                                      : problems[k].lift(r.solutions, config.options);
-            lift_stopped = !lifted;
+            report_stopped = !lifted;
             lift_boxes += instance_boxes;
         }
-        if (lift_stopped) r.stopped_by = result.stopped_by;  // this instance's solutions are not reported yet
-        else
-            for (const solve::Solution& s : *lifted)
-                if (std::optional<model::ReportedSolution> rep = problems[k].report(s)) solutions[k].push_back(*rep);
+        for (std::size_t j = 0; !report_stopped && j < lifted->size(); ++j) {
+            if (search_complete && stop_lift(0)) report_stopped = true;
+            else if (std::optional<model::ReportedSolution> rep = problems[k].report((*lifted)[j]))
+                solutions[k].push_back(*rep);
+        }
+        if (report_stopped) {  // this instance's solutions are not all reported
+            r.stopped_by = result.stopped_by;
+            solutions[k].clear();
+        }
         io::sort_by_point(solutions[k]);
         io::InstanceSummary i;
         i.lengths = config.lengths[k];
@@ -285,7 +290,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     progress.finish();
     const model::DgpProblem& first = problems[0];
     summary.status = status_name(result.stopped_by);
-    summary.stopped_in = lift_stopped ? "lift" : "search";
+    summary.stopped_in = report_stopped ? "report" : "search";
     summary.stats = result.stats();
     summary.solve_s = result.solve_s;
     summary.names.assign(model::kUnknownNames.begin(), model::kUnknownNames.end());
@@ -350,7 +355,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         std::cout << line << '\n';
         if (result.stopped_by == solve::StopReason::MaxTime || result.stopped_by == solve::StopReason::MaxBoxes)
             std::cout << "INCOMPLETE: stopped by solver." << summary.stopped_by
-                      << (lift_stopped ? " while lifting the solutions to R1 (the search is complete)"
+                      << (report_stopped ? " while reporting the solutions (the search is complete)"
                                        : " with " + std::to_string(summary.pending_boxes) + " boxes unexplored (listed in " +
                                              (shown_dir / "pending.csv").string() + ")")
                       << "; solutions may be missing; go on with: "
@@ -358,7 +363,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     }
     if (result.stopped_by == solve::StopReason::Interrupted) {
         std::cerr << "cdpr-dgp: interrupted by " << summary.stopped_by
-                  << (lift_stopped ? " while lifting the solutions to R1 (the search is complete)"
+                  << (report_stopped ? " while reporting the solutions (the search is complete)"
                                    : " with " + std::to_string(summary.pending_boxes) + " boxes unexplored")
                   << "; checkpoint written to " << checkpoint_path.string()
                   << "; resume with: " << resume_command(args, ranks, shown_dir, checkpoint_path) << '\n';

@@ -3,7 +3,7 @@
 
 Example 1 with R3 and epsilon 0.5 leaves uncertain pose boxes, whose lift to R1 runs R1 searches
 after the search. With solver.max_boxes a little above the search's own box count, the search
-completes and the lift is stopped: exit status 3, status `incomplete`, pending.stopped_in `lift`,
+completes and the lift is stopped: exit status 3, status `incomplete`, pending.stopped_in `report`,
 the final line says so; --resume (the printed command) then ends `complete` with exactly the
 solutions of an uninterrupted run.
 
@@ -50,12 +50,12 @@ def main():
                            capture_output=True, text=True, timeout=300, cwd=tmp)
         s = summary(out)
         pending = s.get("pending", {})
-        if r.returncode != 3 or s["status"] != "incomplete" or pending.get("stopped_in") != "lift":
+        if r.returncode != 3 or s["status"] != "incomplete" or pending.get("stopped_in") != "report":
             failures.append(f"stopped in the lift: exit {r.returncode}, status {s['status']}, pending {pending}")
         if s["stats"]["boxes"] != search_boxes:
             failures.append(f"the search should have completed: {s['stats']['boxes']} boxes, want {search_boxes}")
         line = [ln for ln in r.stdout.splitlines() if ln.startswith("INCOMPLETE")]
-        if not line or "while lifting the solutions to R1" not in line[0] or "go on with: " not in line[0]:
+        if not line or "while reporting the solutions" not in line[0] or "go on with: " not in line[0]:
             failures.append(f"the INCOMPLETE line: {line}")
         else:
             print("  " + line[0])

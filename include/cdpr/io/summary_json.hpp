@@ -46,7 +46,7 @@ struct RunSummary {
     std::string formulation, formulation_chosen_by;  // the one solved, and what chose it (io::Config)
     std::size_t pending_boxes = 0;           // boxes left by a limit (written to pending.csv)
     std::string stopped_by;                  // max_time | max_boxes | SIGUSR1 | SIGINT | SIGTERM
-    std::string stopped_in = "search";       // search | lift (R2, R3: after a complete search)
+    std::string stopped_in = "search";       // search | report (lift to R1, final check, stability)
     std::string checkpoint;                  // the checkpoint file written
     std::size_t checkpoint_writes = 0, checkpoint_bytes = 0;  // how many, the last one's size
     double checkpoint_s = 0.0;               // time spent writing them
