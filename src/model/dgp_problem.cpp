@@ -4,12 +4,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include "cdpr/interval/fp_state.hpp"
 #include "cdpr/interval/tight_ops.hpp"
 #include "cdpr/model/formulation_r1.hpp"
 #include "cdpr/model/lift_to_r1.hpp"
+#include "cdpr/solve/hc4_contractor.hpp"
 #include "cdpr/model/platform_pose.hpp"
 #include "cdpr/model/pose_filter.hpp"
 #include "cdpr/model/tension_direction_filter.hpp"
@@ -73,6 +75,32 @@ std::vector<int> equation_indices(const std::vector<std::string>& wanted, const 
     return out;
 }
 
+// R1 without a cap, on a box whose tensions nothing bounds (a wide pose box, or near a singular
+// pose): R3's equations (5), (6), (15)-(17), which hold at every equilibrium whatever its
+// tensions, by HC4 on the pose. (Krawczyk on them would converge onto R3's spurious roots, where
+// the tension system is singular: measured, it cost certificates.)
+class UnboundedTensionMinors {
+public:
+    UnboundedTensionMinors(const CanonicalRobot& robot, const Box& pose, R2Tensions t)
+        : r3_(build_system(Formulation::R3, robot, pose, false, t)),
+          hc4_(r3_.tape, {0, 1, 2, 3, 4, 5, 6, 7, 8}, solve::SearchOptions{}.hc4_ratio) {}
+    UnboundedTensionMinors(const UnboundedTensionMinors&) = delete;  // hc4_ points into r3_'s tape
+    bool contract(Box& b) const {
+        thread_local expr::Workspace w;  // one per thread: shared by copies of the filter
+        if (w.v.size() != static_cast<std::size_t>(r3_.tape.num_nodes())) r3_.tape.prepare(w);
+        Box pose(9);
+        for (int i = 0; i < 9; ++i) pose[i] = b[i];
+        int rounds = 0;
+        if (!hc4_.contract(pose, w, rounds)) return false;
+        for (int i = 0; i < 9; ++i) b[i] = pose[i];
+        return true;
+    }
+
+private:
+    solve::System r3_;
+    solve::Hc4Contractor hc4_;
+};
+
 }  // namespace
 
 Formulation default_formulation(const ProblemSpec& spec, std::string& why) {
@@ -119,10 +147,15 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
                                         ": the bounds leave nothing to search (lower > upper, or outside the reach of the cable)");
     r1_ = build_r1(robot_, canonical);
     const std::array<double, 3> cap{canonical[9].hi(), canonical[10].hi(), canonical[11].hi()};
-    r1_.box_filter = [robot = robot_, cap, directions = TensionDirectionFilter(robot_)](Box& b) {
+    Box pose_domain(9);
+    for (int i = 0; i < 9; ++i) pose_domain[i] = canonical[i];
+    auto minors = std::make_shared<const UnboundedTensionMinors>(robot_, pose_domain, spec.r2_tensions);
+    r1_.box_filter = [robot = robot_, cap, directions = TensionDirectionFilter(robot_), minors](Box& b) {
         const solve::FilterResult f = contract_tensions(robot, b, cap);
         if (f != solve::FilterResult::Kept || b.bounded()) return f;
-        return directions.contract(b) ? f : solve::FilterResult::Empty;  // tensions unbounded: no cap
+        // Tensions still unbounded (no cap): what holds at an equilibrium with any tensions.
+        if (!directions.contract(b) || !minors->contract(b)) return solve::FilterResult::Empty;
+        return f;
     };
     const Formulation f = spec.formulation;
     if (f == Formulation::R1) {

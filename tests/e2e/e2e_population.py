@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """End-to-end: a subset of the robot population benchmark (scripts/population) as a check. On 20
-random robots (seed 1000) with tension_max 10 |load|, R1, R2 and R3, and without a cap (the
-default), R2 and R3 (R1 without a cap may leave uncertain boxes of unbounded tensions, so its set
-is not compared): every run must hold the robot's known equilibrium, every certified solution
+random robots (seed 1000), R1, R2 and R3, with tension_max 10 |load| and without a cap (the
+default; R1 then prunes the boxes whose tensions nothing bounds with the tension directions and
+R3's equations): every run must hold the robot's known equilibrium, every certified solution
 must pass the independent equilibrium check, and the formulations of each setting must return
 the same set. Every run must complete within its cap of 30 s (about 15 times the slowest of these
 runs here, room for sanitizers and a loaded machine).
@@ -22,7 +22,7 @@ from verdict import finish  # noqa: E402
 def main():
     binary, source = sys.argv[1:3]
     failures = []
-    for formulations, tensions in ((["R1", "R2", "R3"], "10"), (["R2", "R3"], "none")):
+    for formulations, tensions in ((["R1", "R2", "R3"], "10"), (["R1", "R2", "R3"], "none")):
         with tempfile.TemporaryDirectory() as tmp:
             r = subprocess.run([sys.executable, os.path.join(source, "scripts", "population"), "--count", "20", "--seed",
                                 "1000", "--formulations", *formulations, "--tensions", tensions, "--cap", "30", "--jobs",
