@@ -40,7 +40,7 @@ Options:
                       tensions, 12 unknowns), R2 (tensions eliminated by Cramer's rule) or R3
                       (minors of the equilibrium matrix), both 9 pose unknowns. All three give
                       the same solutions, certified on R1; the solving time differs. Default:
-                      R1 when every tension is capped (search.tension_max), else R3.
+                      R1.
   --bisections-per-job N
                       solve under mpirun: each job a worker runs is N bisections of one box
                       (overrides parallel.bisections_per_job; default 10000).

@@ -175,10 +175,6 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
             std::cout << "; " << ranks - 1 << " worker" << (ranks > 2 ? "s" : "") << ", "
                       << parallel_options.bisections_per_job << " bisections per job";
         std::cout << std::endl;
-        if (config.spec.formulation == model::Formulation::R1 && !problems[0].searched_domain().bounded())
-            std::cerr << "cdpr-dgp: note: R1 without search.tension_max: near singular poses, where nothing bounds "
-                         "the tensions, it may leave an uncertain box with unbounded tensions; R3, the default "
-                         "without a cap, does not\n";
         if (args.resume) {
             std::size_t boxes = 0, found = 0;
             for (const solve::DriveState& s : from) boxes += s.boxes.size(), found += s.solutions.size();

@@ -356,7 +356,7 @@ Config load_validated(Config& c, const YAML::Node& root, const std::string& name
         throw ConfigError(name + ":" + std::to_string(it == c.lines.end() ? 1 : it->second) + ": " + key + ": " +
                           e.what());
     }
-    if (c.formulation_chosen_by.empty()) c.spec.formulation = model::default_formulation(c.spec, c.formulation_chosen_by);
+    if (c.formulation_chosen_by.empty()) c.formulation_chosen_by = "default";
     c.as_read = detail::yaml_to_json(root);
     return c;
 }

@@ -103,12 +103,6 @@ private:
 
 }  // namespace
 
-Formulation default_formulation(const ProblemSpec& spec, std::string& why) {
-    const bool capped = spec.tension_max || (spec.domain[9] && spec.domain[10] && spec.domain[11]);
-    why = capped ? "default: every tension bounded, R1" : "default: no tension cap, R3";
-    return capped ? Formulation::R1 : Formulation::R3;
-}
-
 DgpProblem::DgpProblem(const ProblemSpec& spec)
     : spec_(spec),
       frame_(validated(spec.instance).robot),

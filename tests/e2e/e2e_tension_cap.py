@@ -3,11 +3,11 @@
 equilibrium with tau1 = 3.38 |load|, which a cap of 2 |load| (the old default) dropped.
 
 - By default (no search.tension_max) every equilibrium is found, that one included, with the
-  formulation chosen for an uncapped search (R3) recorded in summary.json, and no cap line.
-- R1 and R2 asked for explicitly without a cap find the same equilibria.
+  formulation (R1, the default) recorded in summary.json, and no cap line.
+- R2 and R3 asked for explicitly without a cap find the same equilibria.
 - With --tension-max 2 |load| it is not found, and the run says that the tensions were capped
   (the line before the final one) and how many boxes the cap discarded (summary.json
-  stats.discarded_beyond_cap, also in the line); R1 is chosen (every tension bounded).
+  stats.discarded_beyond_cap, also in the line).
 
 Usage: e2e_tension_cap.py CDPR_DGP SOURCE_DIR
 """
@@ -47,13 +47,13 @@ def main():
         else:
             if not has_known(rows):
                 failures.append(f"default: the known equilibrium (tau1 {known[9]:.3f} N) is not among {len(rows)} solutions")
-            if summary["formulation"] != {"used": "R3", "chosen_by": "default: no tension cap, R3"}:
+            if summary["formulation"] != {"used": "R1", "chosen_by": "default"}:
                 failures.append(f"default: formulation {summary['formulation']}")
             if "Tension cap" in r.stdout:
                 failures.append(f"default: a cap line without a cap: {r.stdout.strip().splitlines()[-2:]}")
             count = len(rows)
             print(f"  default: {count} equilibria, the known one among them, {summary['formulation']}")
-            for f in ("R1", "R2"):
+            for f in ("R2", "R3"):
                 rf, sf, rows_f = solve(binary, config, os.path.join(tmp, f), "--formulation", f)
                 if rf.returncode != 0 or len(rows_f) != count or not has_known(rows_f):
                     failures.append(f"{f} without a cap: exit {rf.returncode}, {len(rows_f)} solutions (want {count})")
@@ -67,8 +67,6 @@ def main():
         else:
             if has_known(rows):
                 failures.append("capped: the equilibrium above the cap was reported")
-            if summary["formulation"]["used"] != "R1":
-                failures.append(f"capped: formulation {summary['formulation']}")
             lines = r.stdout.strip().splitlines()
             discarded = summary["stats"]["discarded_beyond_cap"]
             box = "box" if discarded == 1 else "boxes"

@@ -129,16 +129,13 @@ TEST_CASE("a full config loads with every value", "[io][config]") {
     CHECK(c.locate("something else") == dir.path().string() + "/full.yaml: something else");
 }
 
-TEST_CASE("the default formulation: R1 when every tension is capped, R3 otherwise", "[io][config]") {
+TEST_CASE("the formulation: R1 by default, with or without a cap, and what chose it", "[io][config]") {
     TempDir dir;
     const std::vector<std::string> head(kValid.begin(), kValid.begin() + 7);
     auto load = [&](const std::string& extra) { return load_config(dir.write("f.yaml", joined(head) + "\n" + extra)); };
     const Config capped = load("search:\n  tension_max: 3");
     CHECK(capped.spec.formulation == cdpr::model::Formulation::R1);
-    CHECK(capped.formulation_chosen_by == "default: every tension bounded, R1");
-    CHECK(load("search:\n  domain: {tau1: [0, 3], tau2: [0, 4], tau3: [1, 2]}").spec.formulation ==
-          cdpr::model::Formulation::R1);
-    CHECK(load("search:\n  domain: {tau1: [0, 3], tau2: [0, 4]}").spec.formulation == cdpr::model::Formulation::R3);
+    CHECK(capped.formulation_chosen_by == "default");
     const Config asked = load("solver:\n  formulation: R2");
     CHECK(asked.spec.formulation == cdpr::model::Formulation::R2);
     CHECK(asked.formulation_chosen_by == "solver.formulation");
@@ -151,9 +148,8 @@ TEST_CASE("optional sections take their defaults", "[io][config]") {
     const cdpr::solve::SearchOptions defaults;
     CHECK_FALSE(c.spec.tension_max);
     for (const auto& d : c.spec.domain) CHECK_FALSE(d);
-    // No tension cap: R3, which needs none (model::default_formulation).
-    CHECK(c.spec.formulation == cdpr::model::Formulation::R3);
-    CHECK(c.formulation_chosen_by == "default: no tension cap, R3");
+    CHECK(c.spec.formulation == cdpr::model::Formulation::R1);
+    CHECK(c.formulation_chosen_by == "default");
     CHECK(c.options.epsilon == defaults.epsilon);
     CHECK(c.options.shaving == defaults.shaving);
     CHECK(c.options.bisector == defaults.bisector);

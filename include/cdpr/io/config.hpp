@@ -34,7 +34,7 @@ struct Config {
     std::filesystem::path path;       // as given
     model::ProblemSpec spec;          // spec.formulation: solver.formulation; lengths: the first of `lengths`
     // What chose spec.formulation: "solver.formulation", "--formulation" (set by the command
-    // line) or model::default_formulation's reason.
+    // line) or "default".
     std::string formulation_chosen_by = "solver.formulation";
     // The cable lengths of each instance: one (cables.lengths) or a batch (cables.batch).
     std::vector<std::array<double, 3>> lengths;

@@ -25,7 +25,7 @@ extern const std::array<const char*, kUnknowns> kUnknownNames;  // x1 .. z3, tau
 
 struct ProblemSpec {
     Instance instance;
-    Formulation formulation = Formulation::R1;
+    Formulation formulation = Formulation::R1;  // the default: fastest on the robot population (docs/performance.md)
     R2Tensions r2_tensions = R2Tensions::Forces;  // R2: which rows of (10) give the tensions
     std::optional<double> tension_max;  // N; none: no cap (tensions in [0, +inf))
     // Bounds of any unknown in the input frame (pose) or in N (tensions), by index in kUnknownNames.
@@ -36,13 +36,6 @@ struct ProblemSpec {
     bool redundant_equations = false;  // add the formulation's redundant equations (HC4 only)
     PoseFilter pose_filter = PoseFilter::Equilibrium;  // R2, R3: the box filter (pose_filter.hpp)
 };
-
-// The formulation solved when none is asked for, decided by the config alone (so every rank count
-// and a resume agree): R1, the fastest on the robot population, when every tension has a finite
-// upper bound (search.tension_max, or all three search.domain.tau*); else R3, which needs none
-// (R1 without a cap leaves tensions unbounded on wide pose boxes, where only HC4 can prune:
-// docs/performance.md). `why` gets the reason, for summary.json.
-Formulation default_formulation(const ProblemSpec& spec, std::string& why);
 
 // A solution in the input frame.
 struct ReportedSolution {
