@@ -136,14 +136,14 @@ double equilibrium_tension_bound(const CanonicalRobot& r, const interval::Box& p
 }
 
 solve::FilterResult contract_tensions(const CanonicalRobot& r, interval::Box& box, const std::array<double, 3>& cap) {
-    interval::Box before = box;
     if (sweep(r, box)) return solve::FilterResult::Kept;
     if (!(std::isfinite(cap[0]) || std::isfinite(cap[1]) || std::isfinite(cap[2]))) return solve::FilterResult::Empty;
     // Would the pose box balance the load with tensions uncapped, all above the cap for some cable?
-    for (int i = 0; i < 3; ++i) before[9 + i] = Interval(0.0, kInf);
-    if (!sweep(r, before)) return solve::FilterResult::Empty;
+    // (The sweep left the pose as it was; the box is discarded either way, so its tensions are reused.)
+    for (int i = 0; i < 3; ++i) box[9 + i] = Interval(0.0, kInf);
+    if (!sweep(r, box)) return solve::FilterResult::Empty;
     for (int i = 0; i < 3; ++i)
-        if (before[9 + i].lo() > cap[i]) return solve::FilterResult::EmptyBeyondCap;
+        if (box[9 + i].lo() > cap[i]) return solve::FilterResult::EmptyBeyondCap;
     return solve::FilterResult::Empty;
 }
 
