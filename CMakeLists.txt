@@ -10,6 +10,11 @@ endif()
 
 option(CDPR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CDPR_BUILD_TESTS "Build the test suite" ON)
+# pip install . (scikit-build-core, pyproject.toml) builds the Python module alone: no MPI, no CLI.
+option(CDPR_BUILD_CLI "Build the cdpr-dgp command line (needs MPI and Boost.MPI)" ON)
+# The Python module cdpr_dgp (python/): ON builds it, OFF skips it, AUTO builds it when pybind11
+# and the Python headers are found (scripts/setup installs them).
+set(CDPR_PYTHON AUTO CACHE STRING "Build the Python module: ON, OFF or AUTO")
 
 # The interval core's outward rounding assumes IEEE round-to-nearest on every operation:
 # no -ffast-math, and no contraction of a*b+c into one FMA (see interval/rounding.hpp).
@@ -20,8 +25,12 @@ if(CDPR_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(MPI REQUIRED COMPONENTS CXX)
-find_package(Boost 1.71 REQUIRED COMPONENTS mpi serialization)
+if(CDPR_BUILD_CLI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  find_package(Boost 1.71 REQUIRED COMPONENTS mpi serialization)
+else()
+  find_package(Boost 1.71 REQUIRED COMPONENTS serialization)
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.9 REQUIRED)
@@ -40,6 +49,10 @@ add_custom_target(cdpr_git_commit
 
 include(GNUInstallDirs)
 add_subdirectory(src)
+add_subdirectory(python)
+if(SKBUILD OR NOT CDPR_BUILD_CLI)
+  return()  # the wheel holds the module alone (python/CMakeLists.txt installs it)
+endif()
 
 # cmake --install build --prefix P: the binary and its launcher in P/bin, the other scripts and
 # the example configs in P/share/cdpr-dgp, and the core library (cdpr_core, no MPI) with its
@@ -50,6 +63,7 @@ set(_cdpr_scripts ${CMAKE_INSTALL_DATADIR}/cdpr-dgp/scripts)
 install(PROGRAMS scripts/sweep scripts/plot scripts/plot_poses scripts/population scripts/trace-model
         DESTINATION ${_cdpr_scripts})
 install(FILES scripts/cdpr_paths.py scripts/equilibrium_check.py scripts/venv_setup.py scripts/requirements.txt
+              python/cdpr_dgp/poses_plot.py
         DESTINATION ${_cdpr_scripts})
 # Tells cdpr_paths.py it is an installed copy, and where bin/ is from there.
 file(RELATIVE_PATH _cdpr_bindir ${CMAKE_INSTALL_FULL_DATADIR}/cdpr-dgp/scripts ${CMAKE_INSTALL_FULL_BINDIR})
@@ -68,7 +82,7 @@ write_basic_package_version_file(cdpr_dgpConfigVersion.cmake COMPATIBILITY SameM
 install(FILES ${PROJECT_BINARY_DIR}/cdpr_dgpConfig.cmake ${PROJECT_BINARY_DIR}/cdpr_dgpConfigVersion.cmake
         DESTINATION ${_cdpr_package})
 
-if(CDPR_BUILD_TESTS)
+if(CDPR_BUILD_TESTS AND CDPR_BUILD_CLI)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -47,6 +47,7 @@ target_sources(cdpr_core PRIVATE
   io/config.cpp
   io/output_dir.cpp
   io/pending_csv.cpp
+  io/run_report.cpp
   io/provenance.cpp
   io/solutions_csv.cpp
   io/summary_json.cpp
@@ -60,6 +61,15 @@ target_link_libraries(cdpr_core PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml
 # the serial solver need no MPI.
 target_sources(cdpr_core PRIVATE parallel/checkpoint.cpp)
 target_link_libraries(cdpr_core PUBLIC Boost::serialization)
+
+# The Python module links the core into a shared object: position-independent code, and calls
+# inside the library kept direct and inlinable (-fno-semantic-interposition) as in the binary.
+set_target_properties(cdpr_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(cdpr_core PRIVATE -fno-semantic-interposition)
+
+if(NOT CDPR_BUILD_CLI)
+  return()
+endif()
 
 # parallel layer: the MPI master/worker scheme (the only place MPI appears).
 add_library(cdpr_parallel

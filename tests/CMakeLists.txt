@@ -32,3 +32,6 @@ target_link_libraries(test_parallel PRIVATE Boost::serialization)
 
 # The documentation's configs and commands (tests/docs/test_docs.py).
 add_subdirectory(docs)
+
+# The Python module (tests/python; python/CMakeLists.txt says when it is built).
+add_subdirectory(python)

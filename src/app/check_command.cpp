@@ -2,28 +2,12 @@
 #include <cstdio>
 #include <iostream>
 
+#include "cdpr/io/run_report.hpp"
 #include "cdpr/io/shortest_number.hpp"
 #include "commands.hpp"
 #include "exit_status.hpp"
 
 namespace cdpr::app {
-
-std::vector<model::DgpProblem> make_problems(const io::Config& config) {
-    std::vector<model::DgpProblem> out;
-    out.reserve(config.lengths.size());
-    for (std::size_t k = 0; k < config.lengths.size(); ++k) {
-        try {
-            out.emplace_back(config.instance(k));
-        } catch (const std::invalid_argument& e) {
-            if (!config.batch) throw io::ConfigError(config.locate(e.what()));
-            const auto& l = config.lengths[k];
-            const std::string where = "cables.batch: instance " + std::to_string(k) + " (lengths " + io::shortest(l[0]) +
-                                      ", " + io::shortest(l[1]) + ", " + io::shortest(l[2]) + "): ";
-            throw io::ConfigError(config.locate(where + e.what()));
-        }
-    }
-    return out;
-}
 
 // The user's numbers are echoed as typed (io::shortest: 2.8, not 2.7999999999999998).
 std::string describe(const io::Config& c, const model::DgpProblem& problem) {
@@ -80,7 +64,7 @@ int run_check(const CliArgs& args) {
         config.spec.formulation = *args.formulation;
         config.formulation_chosen_by = "--formulation";
     }
-    const std::vector<model::DgpProblem> problems = make_problems(config);
+    const std::vector<model::DgpProblem> problems = io::make_problems(config);
     const model::DgpProblem& p = problems[0];
     std::cout << args.config.string() << ": ok\n" << describe(config, p) << '\n'
               << "search domain (config frame; m, N): " << box_text(p.requested_domain(), 1.0) << '\n'

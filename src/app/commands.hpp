@@ -17,9 +17,6 @@ namespace cdpr::app {
 int run_solve(const CliArgs& args, const boost::mpi::communicator* world);
 int run_check(const CliArgs& args);
 
-// The problem of each instance of a config (one, or a batch's); DgpProblem's
-// std::invalid_argument becomes a located ConfigError.
-std::vector<model::DgpProblem> make_problems(const io::Config& config);
 // One line: lengths (or the batch's size), load, tension bound, formulation and options, limits.
 std::string describe(const io::Config& config, const model::DgpProblem& problem);
 

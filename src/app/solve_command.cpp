@@ -8,11 +8,8 @@
 #include <iostream>
 
 #include "cdpr/io/output_dir.hpp"
-#include "cdpr/io/pending_csv.hpp"
-#include "cdpr/io/provenance.hpp"
+#include "cdpr/io/run_report.hpp"
 #include "cdpr/io/shortest_number.hpp"
-#include "cdpr/io/solutions_csv.hpp"
-#include "cdpr/io/summary_json.hpp"
 #include "cdpr/io/trace_csv.hpp"
 #include "cdpr/parallel/checkpoint.hpp"
 #include "cdpr/parallel/master.hpp"
@@ -92,10 +89,6 @@ std::string resume_command(const CliArgs& args, int ranks, const fs::path& out, 
     return cmd;
 }
 
-const char* status_name(solve::StopReason r) {
-    return r == solve::StopReason::None ? "complete" : r == solve::StopReason::Interrupted ? "interrupted" : "incomplete";
-}
-
 const char* stop_name(solve::StopReason r) {
     switch (r) {
         case solve::StopReason::MaxTime: return "max_time";
@@ -130,7 +123,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
             loaded->spec.formulation = *args.formulation;
             loaded->formulation_chosen_by = "--formulation";
         }
-        problems = make_problems(*loaded);
+        problems = io::make_problems(*loaded);
         shown_dir = args.out ? *args.out : fs::path("results") / (loaded->name.empty() ? "run" : loaded->name);
         checkpoint_path = checkpoint_file(*loaded, shown_dir);
         if (master) {
@@ -223,79 +216,31 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     // After a complete search this phase (the lift, the final check, stability) obeys the run's
     // limits and signals too: stopped, the run is incomplete or interrupted like a stopped search,
     // and --resume (from the checkpoint just saved, which holds the whole search) does it again.
-    const bool search_complete = result.complete();
     const std::uint64_t search_boxes = result.stats().boxes - resumed_boxes;
-    std::uint64_t lift_boxes = 0;  // of the instances lifted so far
-    std::uint64_t instance_boxes = 0;  // of the instance being lifted, at its last check
     double last_report_s = 0.0;
-    std::size_t lifting = 0;       // the instance being lifted
-    const model::LiftStop stop_lift = [&](std::uint64_t boxes) {
-        instance_boxes = boxes;
+    const io::ReportStop stop_report = [&](std::size_t instance, std::uint64_t lift_boxes) {
         const double t = std::chrono::duration<double>(Clock::now() - start).count();
-        if (interrupt_signal() != 0) result.stopped_by = solve::StopReason::Interrupted;
-        else if (t > config.limits.max_time_s) result.stopped_by = solve::StopReason::MaxTime;
-        else if (search_boxes + lift_boxes + boxes >= config.limits.max_boxes) result.stopped_by = solve::StopReason::MaxBoxes;
         if (t - last_report_s >= progress.interval_s()) {
             last_report_s = t;
             progress.report_phase("lifting the " + std::string(model::to_string(config.spec.formulation)) +
-                                      " solutions to R1: instance " + std::to_string(lifting + 1) + " of " +
-                                      std::to_string(problems.size()) + " | boxes " + std::to_string(lift_boxes + boxes),
+                                      " solutions to R1: instance " + std::to_string(instance + 1) + " of " +
+                                      std::to_string(problems.size()) + " | boxes " + std::to_string(lift_boxes),
                                   t);
         }
-        return result.stopped_by != solve::StopReason::None;
+        if (interrupt_signal() != 0) return solve::StopReason::Interrupted;
+        if (t > config.limits.max_time_s) return solve::StopReason::MaxTime;
+        if (search_boxes + lift_boxes >= config.limits.max_boxes) return solve::StopReason::MaxBoxes;
+        return solve::StopReason::None;
     };
-    bool report_stopped = false;
-    std::vector<std::vector<model::ReportedSolution>> solutions(problems.size());
-    for (std::size_t k = 0; k < problems.size(); ++k) {
-        solve::DriveResult& r = result.instances[k];
-        lifting = k;
-        std::optional<std::vector<solve::Solution>> lifted;
-        if (!report_stopped) {
-            instance_boxes = 0;
-            lifted = search_complete ? problems[k].lift_until(r.solutions, config.options, stop_lift)
-                                     : problems[k].lift(r.solutions, config.options);
-            report_stopped = !lifted;
-            lift_boxes += instance_boxes;
-        }
-        for (std::size_t j = 0; !report_stopped && j < lifted->size(); ++j) {
-            if (search_complete && stop_lift(0)) report_stopped = true;
-            else if (std::optional<model::ReportedSolution> rep = problems[k].report((*lifted)[j]))
-                solutions[k].push_back(*rep);
-        }
-        if (report_stopped) {  // this instance's solutions are not all reported
-            r.stopped_by = result.stopped_by;
-            solutions[k].clear();
-        }
-        io::sort_by_point(solutions[k]);
-        io::InstanceSummary i;
-        i.lengths = config.lengths[k];
-        i.status = status_name(r.stopped_by);
-        for (const model::ReportedSolution& s : solutions[k]) {
-            (s.status == solve::SolutionStatus::Certified ? i.certified : i.uncertain)++;
-            if (!s.boundary.empty()) ++i.boundary;
-            if (s.verified) ++i.verified;
-        }
-        i.boxes = r.stats.boxes;
-        i.pending_boxes = r.pending.size();
-        summary.certified += i.certified;
-        summary.uncertain += i.uncertain;
-        summary.boundary += i.boundary;
-        summary.verified += i.verified;
-        if (config.batch) summary.instances.push_back(i);
-    }
+    io::RunReport report = io::report_run(config, problems, result, stop_report);
     progress.finish();
+    const bool report_stopped = report.report_stopped;
+    const std::vector<std::vector<model::ReportedSolution>>& solutions = report.solutions;
     const model::DgpProblem& first = problems[0];
-    summary.status = status_name(result.stopped_by);
-    summary.stopped_in = report_stopped ? "report" : "search";
-    summary.stats = result.stats();
-    summary.solve_s = result.solve_s;
-    summary.names.assign(model::kUnknownNames.begin(), model::kUnknownNames.end());
-    summary.searched_canonical = first.searched_domain();
-    summary.requested = first.requested_domain();
-    summary.config = config.as_read;
-    summary.formulation = model::to_string(config.spec.formulation);
-    summary.formulation_chosen_by = config.formulation_chosen_by;
-    summary.pending_boxes = result.pending();
+    report.summary.checkpoint_writes = summary.checkpoint_writes;
+    report.summary.checkpoint_bytes = summary.checkpoint_bytes;
+    report.summary.checkpoint_s = summary.checkpoint_s;
+    summary = report.summary;  // output_files reads report.summary too
     summary.stopped_by = stop_name(result.stopped_by);
     summary.checkpoint = checkpoint_path.string();
     if (args.resume) summary.resumed_from = args.resume->string();
@@ -303,22 +248,12 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     summary.parallel = parallel_options;
     summary.master_s_per_job = distributed.master_s_per_job;
 
-    std::vector<std::vector<interval::Box>> pending;
-    for (const solve::DriveResult& r : result.instances) pending.push_back(r.pending);
-    if (config.batch) {
-        out->write("solutions.csv", [&](std::ostream& o) { io::write_batch_solutions_csv(o, solutions, config.lengths); });
-        out->write("instances.csv", [&](std::ostream& o) { io::write_instances_csv(o, summary.instances); });
-        if (!result.complete())
-            out->write("pending.csv", [&](std::ostream& o) { io::write_batch_pending_csv(o, first.system().names, pending); });
-    } else {
-        out->write("solutions.csv", [&](std::ostream& o) { io::write_solutions_csv(o, solutions[0]); });
-        if (!result.complete())
-            out->write("pending.csv", [&](std::ostream& o) { io::write_pending_csv(o, first.system().names, pending[0]); });
-    }
+    for (const auto& [name, text] : io::output_files(config, problems, report, result))
+        out->write(name, [&](std::ostream& o) { o << text; });
     if (parallel_options.trace && ranks > 1)
         out->write("trace.csv", [&](std::ostream& o) { io::write_trace_csv(o, distributed.trace); });
     summary.total_s = std::chrono::duration<double>(Clock::now() - start).count();
-    out->write("summary.json", [&](std::ostream& o) { o << io::summary_json(summary, io::provenance()).dump(2) << '\n'; });
+    out->write("summary.json", [&](std::ostream& o) { o << io::summary_text(summary); });
     out->commit();
 
     const std::size_t total = summary.certified + summary.uncertain;

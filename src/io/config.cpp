@@ -58,12 +58,12 @@ YAML::Node parse(const std::string& text, const std::string& name) {
         docs = YAML::LoadAll(text);
     } catch (const YAML::Exception& e) {
         const int line = e.mark.is_null() ? 1 : e.mark.line + 1;
-        throw ConfigError(name + ":" + std::to_string(line) + ": YAML syntax error: " + e.msg);
+        throw ConfigError(detail::located_at(name, line) + "YAML syntax error: " + e.msg);
     }
     if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
-        throw ConfigError(name + ":1: top level: the file is empty; expected a map with keys " + detail::join(kTopKeys));
+        throw ConfigError(detail::located_at(name, 1) + "top level: the file is empty; expected a map with keys " + detail::join(kTopKeys));
     if (docs.size() > 1)
-        throw ConfigError(name + ":1: top level: the file holds " + std::to_string(docs.size()) +
+        throw ConfigError(detail::located_at(name, 1) + "top level: the file holds " + std::to_string(docs.size()) +
                           " YAML documents; expected one");
     return docs[0];
 }
@@ -255,6 +255,7 @@ model::ProblemSpec Config::instance(std::size_t k) const {
 
 std::string Config::locate(const std::string& message) const {
     const std::string file = path.string();
+    if (file.empty()) return message;  // a config given as text: the message starts with its key path
     std::string best;
     for (const auto& [key, line] : lines)
         if (message.size() > key.size() && message.compare(0, key.size(), key) == 0 && message[key.size()] == ':' &&
@@ -287,7 +288,7 @@ void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides, c
         } catch (const YAML::Exception& e) {
             throw ConfigError(where + ": the value is not valid YAML: " + e.msg);
         }
-        if (!root.IsMap()) throw ConfigError(name + ":1: top level: expected a map, so " + where + " cannot apply");
+        if (!root.IsMap()) throw ConfigError(detail::located_at(name, 1) + "top level: expected a map, so " + where + " cannot apply");
         std::vector<YAML::Node> chain{root};
         for (std::size_t k = 0; k + 1 < path.size(); ++k) {
             YAML::Node next = chain.back()[path[k]];
@@ -333,6 +334,13 @@ Config load_config(const fs::path& file, const std::vector<Override>& overrides)
     }
 }
 
+Config load_config_text(const std::string& text, const std::string& name) {
+    Config c;
+    c.name = name;
+    YAML::Node root = parse(text, "");
+    return load_validated(c, root, "");
+}
+
 namespace {
 
 // The checks and the reading of every section, on the document with its overrides.
@@ -353,8 +361,7 @@ Config load_validated(Config& c, const YAML::Node& root, const std::string& name
     } catch (const std::invalid_argument& e) {
         const std::string key = key_of_geometry_error(e.what());
         const auto it = c.lines.find(key);
-        throw ConfigError(name + ":" + std::to_string(it == c.lines.end() ? 1 : it->second) + ": " + key + ": " +
-                          e.what());
+        throw ConfigError(detail::located_at(name, it == c.lines.end() ? 1 : it->second) + key + ": " + e.what());
     }
     if (c.formulation_chosen_by.empty()) c.formulation_chosen_by = "default";
     c.as_read = detail::yaml_to_json(root);

@@ -83,8 +83,12 @@ YamlField::YamlField(YAML::Node node, std::string path, int line, std::shared_pt
     if (lines_ && !path_.empty()) lines_->emplace(path_, line_);
 }
 
+std::string located_at(const std::string& file, int line) {
+    return file.empty() ? std::string() : file + ":" + std::to_string(line) + ": ";
+}
+
 void YamlField::fail(const std::string& what) const {
-    throw ConfigError(*file_ + ":" + std::to_string(line_) + ": " + (path_.empty() ? "top level" : path_) + ": " + what);
+    throw ConfigError(located_at(*file_, line_) + (path_.empty() ? "top level" : path_) + ": " + what);
 }
 
 std::string YamlField::describe() const {

@@ -57,6 +57,10 @@ private:
     std::map<std::string, int>* lines_;
 };
 
+// "<file>:<line>: ", the prefix that locates a message; "" for a document with no file (one
+// given as text, e.g. by the Python module: its messages start with the key path).
+std::string located_at(const std::string& file, int line);
+
 // The valid name nearest to `name` (edit distance), or "" when none is close.
 std::string nearest(const std::string& name, const std::vector<std::string>& valid);
 std::string join(const std::vector<std::string>& words, const char* separator = ", ");

@@ -1,6 +1,7 @@
 #pragma once
 // The YAML configuration of one run (docs/user-guide.md "Configuration"), loaded with full validation.
-// Every error is a ConfigError whose message is one line: `<file>:<line>: <key path>: <what>`.
+// Every error is a ConfigError whose message is one line: `<file>:<line>: <key path>: <what>`
+// (`<key path>: <what>` for a config given as text).
 #include <filesystem>
 #include <array>
 #include <map>
@@ -65,6 +66,11 @@ struct Override {
 // validated, in order, exactly as if they were written there; an error in one names it
 // (`--set KEY=VALUE: ...`). They are part of the config as read (summary.json "config").
 Config load_config(const std::filesystem::path& file, const std::vector<Override>& overrides = {});
+
+// The same from a YAML (or JSON) document given as text, with no file: messages start with the key
+// path (`solver.epsilon: ...`), and `name` is the config's name (results/<name>/); path is empty.
+// The Python module's configs come this way.
+Config load_config_text(const std::string& text, const std::string& name);
 
 // What defines the problem and the search, as read (keys sorted): the config without the keys
 // that change only how or how long it runs (parallel, checkpoint, solver.max_time,

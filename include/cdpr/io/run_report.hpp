@@ -1,0 +1,54 @@
+#pragma once
+// From a loaded config to what a run reports, after its search: each instance's solutions lifted
+// to R1 and mapped to the input frame, the counts, the summary and the files of the output
+// folder. The command line and the Python module both go through here, so their results agree
+// to the bit.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cdpr/io/config.hpp"
+#include "cdpr/io/summary_json.hpp"
+#include "cdpr/model/dgp_problem.hpp"
+#include "cdpr/solve/drive_control.hpp"
+
+namespace cdpr::io {
+
+// The problem of each instance of a config (one, or a batch's); DgpProblem's
+// std::invalid_argument becomes a located ConfigError.
+std::vector<model::DgpProblem> make_problems(const Config& config);
+
+// Polled during the report phase of a complete search: the instance being lifted and the lift's
+// boxes so far (all instances); returns why to stop (StopReason::None: go on).
+using ReportStop = std::function<solve::StopReason(std::size_t instance, std::uint64_t lift_boxes)>;
+
+struct RunReport {
+    std::vector<std::vector<model::ReportedSolution>> solutions;  // per instance, sorted by point
+    // Filled here: status, stopped_in, stopped_by (a limit's name; a signal is the caller's to
+    // name), counts, stats, solve_s, instances (batches), domains, config, formulation,
+    // pending_boxes. The caller adds the rest (timings, checkpoint, ranks) before writing it.
+    RunSummary summary;
+    bool report_stopped = false;  // `stop` stopped the report phase (the search was complete)
+};
+
+// After a complete search the lift and the report obey `stop` (may be empty: never stops); when
+// it stops, the instances not fully reported get its reason and no solutions. After a stopped
+// search the solutions found so far are reported in full (their lift is not stoppable).
+RunReport report_run(const Config& config, const std::vector<model::DgpProblem>& problems, solve::BatchResult& result,
+                     const ReportStop& stop);
+
+// The output folder's files but summary.json, as (name, content), in writing order:
+// solutions.csv, instances.csv (batches), pending.csv (stopped runs).
+std::vector<std::pair<std::string, std::string>> output_files(const Config& config,
+                                                              const std::vector<model::DgpProblem>& problems,
+                                                              const RunReport& report, const solve::BatchResult& result);
+
+// summary.json's content, provenance included.
+std::string summary_text(const RunSummary& summary);
+
+// complete | incomplete | interrupted
+const char* status_name(solve::StopReason r);
+
+}  // namespace cdpr::io

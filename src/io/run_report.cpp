@@ -1,0 +1,138 @@
+#include "cdpr/io/run_report.hpp"
+
+#include <optional>
+#include <sstream>
+
+#include "cdpr/io/pending_csv.hpp"
+#include "cdpr/io/provenance.hpp"
+#include "cdpr/io/shortest_number.hpp"
+#include "cdpr/io/solutions_csv.hpp"
+
+namespace cdpr::io {
+
+std::vector<model::DgpProblem> make_problems(const Config& config) {
+    std::vector<model::DgpProblem> out;
+    out.reserve(config.lengths.size());
+    for (std::size_t k = 0; k < config.lengths.size(); ++k) {
+        try {
+            out.emplace_back(config.instance(k));
+        } catch (const std::invalid_argument& e) {
+            if (!config.batch) throw ConfigError(config.locate(e.what()));
+            const auto& l = config.lengths[k];
+            const std::string where = "cables.batch: instance " + std::to_string(k) + " (lengths " + shortest(l[0]) +
+                                      ", " + shortest(l[1]) + ", " + shortest(l[2]) + "): ";
+            throw ConfigError(config.locate(where + e.what()));
+        }
+    }
+    return out;
+}
+
+const char* status_name(solve::StopReason r) {
+    return r == solve::StopReason::None ? "complete" : r == solve::StopReason::Interrupted ? "interrupted" : "incomplete";
+}
+
+namespace {
+
+const char* limit_name(solve::StopReason r) {
+    return r == solve::StopReason::MaxTime ? "max_time" : r == solve::StopReason::MaxBoxes ? "max_boxes" : "";
+}
+
+}  // namespace
+
+RunReport report_run(const Config& config, const std::vector<model::DgpProblem>& problems, solve::BatchResult& result,
+                     const ReportStop& stop) {
+    RunReport out;
+    RunSummary& summary = out.summary;
+    const bool search_complete = result.complete();
+    std::uint64_t lift_boxes = 0;      // of the instances lifted so far
+    std::uint64_t instance_boxes = 0;  // of the instance being lifted, at its last check
+    std::size_t lifting = 0;
+    const model::LiftStop stop_lift = [&](std::uint64_t boxes) {
+        instance_boxes = boxes;
+        if (stop) result.stopped_by = stop(lifting, lift_boxes + boxes);
+        return result.stopped_by != solve::StopReason::None;
+    };
+    out.solutions.resize(problems.size());
+    for (std::size_t k = 0; k < problems.size(); ++k) {
+        solve::DriveResult& r = result.instances[k];
+        std::vector<model::ReportedSolution>& reported = out.solutions[k];
+        lifting = k;
+        std::optional<std::vector<solve::Solution>> lifted;
+        if (!out.report_stopped) {
+            instance_boxes = 0;
+            lifted = search_complete ? problems[k].lift_until(r.solutions, config.options, stop_lift)
+                                     : problems[k].lift(r.solutions, config.options);
+            out.report_stopped = !lifted;
+            lift_boxes += instance_boxes;
+        }
+        for (std::size_t j = 0; !out.report_stopped && j < lifted->size(); ++j) {
+            if (search_complete && stop_lift(0)) out.report_stopped = true;
+            else if (std::optional<model::ReportedSolution> rep = problems[k].report((*lifted)[j]))
+                reported.push_back(*rep);
+        }
+        if (out.report_stopped) {  // this instance's solutions are not all reported
+            r.stopped_by = result.stopped_by;
+            reported.clear();
+        }
+        sort_by_point(reported);
+        InstanceSummary i;
+        i.lengths = config.lengths[k];
+        i.status = status_name(r.stopped_by);
+        for (const model::ReportedSolution& s : reported) {
+            (s.status == solve::SolutionStatus::Certified ? i.certified : i.uncertain)++;
+            if (!s.boundary.empty()) ++i.boundary;
+            if (s.verified) ++i.verified;
+        }
+        i.boxes = r.stats.boxes;
+        i.pending_boxes = r.pending.size();
+        summary.certified += i.certified;
+        summary.uncertain += i.uncertain;
+        summary.boundary += i.boundary;
+        summary.verified += i.verified;
+        if (config.batch) summary.instances.push_back(i);
+    }
+    const model::DgpProblem& first = problems[0];
+    summary.status = status_name(result.stopped_by);
+    summary.stopped_in = out.report_stopped ? "report" : "search";
+    summary.stopped_by = limit_name(result.stopped_by);
+    summary.stats = result.stats();
+    summary.solve_s = result.solve_s;
+    summary.names.assign(model::kUnknownNames.begin(), model::kUnknownNames.end());
+    summary.searched_canonical = first.searched_domain();
+    summary.requested = first.requested_domain();
+    summary.config = config.as_read;
+    summary.formulation = model::to_string(config.spec.formulation);
+    summary.formulation_chosen_by = config.formulation_chosen_by;
+    summary.pending_boxes = result.pending();
+    return out;
+}
+
+std::vector<std::pair<std::string, std::string>> output_files(const Config& config,
+                                                              const std::vector<model::DgpProblem>& problems,
+                                                              const RunReport& report, const solve::BatchResult& result) {
+    std::vector<std::pair<std::string, std::string>> files;
+    auto add = [&](const char* name, const auto& body) {
+        std::ostringstream o;
+        body(o);
+        files.emplace_back(name, o.str());
+    };
+    const std::vector<std::string>& names = problems[0].system().names;
+    if (config.batch) {
+        add("solutions.csv", [&](std::ostream& o) { write_batch_solutions_csv(o, report.solutions, config.lengths); });
+        add("instances.csv", [&](std::ostream& o) { write_instances_csv(o, report.summary.instances); });
+        if (!result.complete()) {
+            std::vector<std::vector<interval::Box>> pending;
+            for (const solve::DriveResult& r : result.instances) pending.push_back(r.pending);
+            add("pending.csv", [&](std::ostream& o) { write_batch_pending_csv(o, names, pending); });
+        }
+    } else {
+        add("solutions.csv", [&](std::ostream& o) { write_solutions_csv(o, report.solutions[0]); });
+        if (!result.complete())
+            add("pending.csv", [&](std::ostream& o) { write_pending_csv(o, names, result.instances[0].pending); });
+    }
+    return files;
+}
+
+std::string summary_text(const RunSummary& summary) { return summary_json(summary, provenance()).dump(2) + '\n'; }
+
+}  // namespace cdpr::io
