@@ -152,6 +152,9 @@ io::Config load(const std::string& text, const std::string& name) {
 // {"files": {name: text}, "status": ...}: the output folder of the command line for this config.
 py::dict solve_config(const std::string& config_text, const std::string& name, int workers) {
     if (workers < 1) throw py::value_error("workers: must be a whole number >= 1, got " + std::to_string(workers));
+    // The caller's floating-point state (a host may leave the rounding mode upward) must not
+    // change how the config's numbers are read either: strtod rounds in the current mode.
+    const interval::ScopedFpState fp;
     Run run{load(config_text, name), {}, {}, {}};
     try {
         run.problems = io::make_problems(run.config);
@@ -169,6 +172,7 @@ py::dict solve_config(const std::string& config_text, const std::string& name, i
 
 // The config file as read (JSON text, scalars typed), validated; ValueError naming file:line.
 std::string read_config(const std::string& path) {
+    const interval::ScopedFpState fp;
     try {
         return io::load_config(path).as_read.dump();
     } catch (const io::ConfigError& e) {

@@ -1,7 +1,5 @@
 #include "cdpr/io/config.hpp"
 
-#include "cdpr/io/shortest_number.hpp"
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -9,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cdpr/interval/fp_state.hpp"
 #include "cdpr/io/shortest_number.hpp"
 #include "yaml_field.hpp"
 #include "yaml_to_json.hpp"
@@ -320,7 +319,10 @@ ConfigError located(const ConfigError& e, const std::vector<Override>& overrides
 
 }  // namespace
 
+// Both loaders read numbers in round-to-nearest whatever the caller left (strtod rounds in the
+// current mode: a host's upward mode would change the robot by an ulp).
 Config load_config(const fs::path& file, const std::vector<Override>& overrides) {
+    const interval::ScopedFpState fp;
     Config c;
     c.path = file;
     c.name = file.stem().string();
@@ -335,6 +337,7 @@ Config load_config(const fs::path& file, const std::vector<Override>& overrides)
 }
 
 Config load_config_text(const std::string& text, const std::string& name) {
+    const interval::ScopedFpState fp;
     Config c;
     c.name = name;
     YAML::Node root = parse(text, "");

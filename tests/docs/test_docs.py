@@ -72,6 +72,10 @@ SHRINK = {
         ("scripts/sweep configs/sweeps/paper.yaml --repetitions 1", "1 repetition: 12 runs, not 36"),
     "scripts/sweep configs/sweeps/batch.yaml":
         ("scripts/sweep configs/sweeps/batch.yaml --repetitions 1", "1 repetition: 3 runs, not 9"),
+    "python3 tests/bench/bench_python.py build/cdpr-dgp build/python":
+        ("python3 tests/bench/bench_python.py build/cdpr-dgp build/python --reps 1", "1 run each, not 9"),
+    "python3 tests/bench/bench_python.py build/cdpr-dgp build/python configs/example2.yaml":
+        ("python3 tests/bench/bench_python.py build/cdpr-dgp build/python configs/example2.yaml --reps 1", "1 run each, not 9"),
     "build/tests/bench/bench_solve": ("build/tests/bench/bench_solve --repeat 1", "1 run, not 5"),
     "build/tests/bench/bench_solve configs/example1_batch.yaml":
         ("build/tests/bench/bench_solve --repeat 1 configs/example1_batch.yaml", "1 run, not 5"),

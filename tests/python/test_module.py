@@ -170,6 +170,40 @@ def test_save_writes_the_output_folder(tmp_path):
         r.save(tmp_path / "mine")
 
 
+def test_the_callers_floating_point_state_neither_matters_nor_changes():
+    # A host may leave the rounding mode upward (threads inherit it): the solve sets its own in
+    # every thread and gives it back to the caller unchanged.
+    import ctypes
+    libm = ctypes.CDLL("libm.so.6")
+    FE_UPWARD = 0x800  # x86-64
+    plain = cdpr_dgp.solve_batch(ROBOT1, LENGTHS[:2], workers=2, tension_max=2.0)
+    assert libm.fesetround(FE_UPWARD) == 0
+    try:
+        upward = cdpr_dgp.solve_batch(ROBOT1, LENGTHS[:2], workers=2, tension_max=2.0)
+        assert libm.fegetround() == FE_UPWARD
+    finally:
+        libm.fesetround(0)
+    assert upward.files["solutions.csv"] == plain.files["solutions.csv"]
+
+
+def test_the_user_guides_python_example_runs(tmp_path, monkeypatch):
+    import matplotlib
+    matplotlib.use("Agg")
+    text = open(os.path.join(ROOT, "docs", "user-guide.md"), encoding="utf-8").read()
+    section = text[text.index("## From Python"):]
+    blocks = section.split("```python\n")[1:]
+    assert blocks, "no python block in the user guide's From Python section"
+    os.symlink(CONFIGS, tmp_path / "configs")
+    monkeypatch.chdir(tmp_path)
+    for block in blocks:
+        scope = {}
+        exec(compile(block[:block.index("```")], "user-guide.md", "exec"), scope)
+    assert scope["result"].counts["certified"] == 6
+    assert (tmp_path / "results" / "mine" / "summary.json").exists()
+    import matplotlib.pyplot as plt
+    plt.close("all")
+
+
 def test_the_module_links_no_mpi():
     core = cdpr_dgp._core.__file__
     libs = subprocess.run(["ldd", core], capture_output=True, text=True).stdout
