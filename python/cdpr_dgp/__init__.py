@@ -10,7 +10,7 @@ no binary), with the same defaults and the same answers::
     result = cdpr_dgp.solve(robot, [7.5, 10.0, 9.5])
     result.solutions["tau1"], result.status, result.counts
 
-See docs/python.md for the whole interface.
+See the user guide (docs/user-guide.md, "From Python") for the whole interface.
 """
 from .robot import Robot
 from .config import Config, load_config

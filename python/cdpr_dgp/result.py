@@ -83,9 +83,11 @@ class Result:
         return pandas.DataFrame(self.solutions)
 
     def save(self, directory):
-        """Writes the output folder as `cdpr-dgp solve --out DIRECTORY` would: its files replace
-        an earlier run's (a folder holding a summary.json, or an empty one; any other existing
-        folder is refused with ValueError), other files there are kept. Returns the folder."""
+        """Writes the output folder's files as `cdpr-dgp solve --out DIRECTORY` would: they
+        replace an earlier run's (a folder holding a summary.json, or an empty one; any other
+        existing folder is refused with ValueError), other files there are kept, summary.json is
+        written last, each file whole (written aside, then renamed). Unlike the command line it
+        takes no DIRECTORY.lock. Returns the folder."""
         directory = os.fspath(directory)
         if os.path.exists(directory):
             if not os.path.isdir(directory):
@@ -98,12 +100,19 @@ class Result:
         for stale in ("solutions.csv", "instances.csv", "pending.csv", "trace.csv", "summary.json"):
             if stale not in self.files and os.path.exists(os.path.join(directory, stale)):
                 os.remove(os.path.join(directory, stale))
+        umask = os.umask(0)
+        os.umask(umask)
         for name in names:
             fd, tmp = tempfile.mkstemp(dir=directory, prefix=f".{name}.")
-            with os.fdopen(fd, "wb") as f:
-                f.write(self.files[name])
-            os.chmod(tmp, 0o644)
-            os.replace(tmp, os.path.join(directory, name))
+            try:
+                with os.fdopen(fd, "wb") as f:
+                    f.write(self.files[name])
+                os.chmod(tmp, 0o666 & ~umask)
+                os.replace(tmp, os.path.join(directory, name))
+            except BaseException:
+                if os.path.exists(tmp):
+                    os.remove(tmp)
+                raise
         return directory
 
     def __repr__(self):

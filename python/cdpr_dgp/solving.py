@@ -1,5 +1,6 @@
 """solve() and solve_batch(): the config they build, and the call into the C++ core."""
 import json
+import operator
 import os
 
 from . import _core
@@ -39,12 +40,16 @@ def _plain(value):
 
 
 def _lengths(value, what):
+    """Three lengths as given (the core checks their values, with the command line's messages)."""
     try:
-        triple = [float(v) for v in value]
-    except (TypeError, ValueError):
+        triple = list(value)
+    except TypeError:
         raise ValueError(f"{what}: expected 3 cable lengths [rho1, rho2, rho3], got {value!r}") from None
     if len(triple) != 3:
-        raise ValueError(f"{what}: expected 3 cable lengths [rho1, rho2, rho3], got {len(triple)} numbers")
+        raise ValueError(f"{what}: expected 3 cable lengths [rho1, rho2, rho3], got {len(triple)} values")
+    for v in triple:
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise ValueError(f"{what}: expected 3 numbers, got {v!r}")
     return triple
 
 
@@ -117,7 +122,8 @@ def solve(robot, lengths=None, *, formulation=None, epsilon=None, tension_max=No
     command line does, one instance after the other.
 
     Raises ValueError for bad input, naming the argument and the config key; Ctrl-C
-    (KeyboardInterrupt) stops the search at its next chunk of bisections.
+    (KeyboardInterrupt) stops the search at its next chunk of bisections when solve is called
+    from Python's main thread (Python runs signal handlers there only).
     """
     if slack_cables:
         raise ValueError("slack_cables: solving with slack cables is not available yet (search.slack_cables does not exist)")
@@ -126,7 +132,7 @@ def solve(robot, lengths=None, *, formulation=None, epsilon=None, tension_max=No
     return _run(data, name, set_by, 1)
 
 
-def solve_batch(robot, lengths, *, workers=None, formulation=None, epsilon=None, tension_max=None, domain=None,
+def solve_batch(robot, lengths=None, *, workers=None, formulation=None, epsilon=None, tension_max=None, domain=None,
                 slack_cables=None, max_time=None, options=None):
     """Every equilibrium for each triple of `lengths` (an N x 3 array, m), on `workers` threads
     (default: os.cpu_count()) with the GIL released, each taking the next instance. Returns one
@@ -142,8 +148,15 @@ def solve_batch(robot, lengths, *, workers=None, formulation=None, epsilon=None,
         raise ValueError("slack_cables: solving with slack cables is not available yet (search.slack_cables does not exist)")
     if workers is None:
         workers = os.cpu_count() or 1
-    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+    try:
+        count = None if isinstance(workers, bool) else operator.index(workers)
+    except TypeError:
+        count = None
+    if count is None or count < 1:
         raise ValueError(f"workers: expected a whole number >= 1, got {workers!r}")
+    workers = count
+    if lengths is None and isinstance(robot, Config) and "batch" not in robot.data.get("cables", {}):
+        raise ValueError("lengths: solve_batch needs the lengths, or a Config with cables.batch (use solve for one instance)")
     data, name, set_by = _config(robot, lengths, True, dict(formulation=formulation, epsilon=epsilon,
                                  tension_max=tension_max, domain=domain, max_time=max_time), options)
     return _run(data, name, set_by, workers)

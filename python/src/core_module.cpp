@@ -66,23 +66,34 @@ solve::BatchResult search(const Run& run, int workers, const std::atomic<bool>& 
     out.instances.resize(n);
     std::vector<char> started(n, 0);
     std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};  // one thread's exception stops the others too
     std::exception_ptr failure;
     std::mutex failure_mutex;
+    auto fail = [&](std::exception_ptr e) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = e;
+        failed = true;
+    };
     auto take_instances = [&] {
         const interval::ScopedFpState fp;  // this thread's own floating-point state
         try {
-            for (std::size_t k; !stop.load() && (k = next.fetch_add(1)) < n;) {
+            for (std::size_t k; !stop.load() && !failed.load() && (k = next.fetch_add(1)) < n;) {
                 started[k] = 1;
+                solve::DriveControl control = control_from_now();
+                control.interrupted = [&] { return stop.load() || failed.load(); };
                 solve::SerialDriver driver(*systems[k], config.options);
-                out.instances[k] = driver.run({{run.problems[k].canonical_domain()}, {}, {}}, control_from_now());
+                out.instances[k] = driver.run({{run.problems[k].canonical_domain()}, {}, {}}, control);
             }
         } catch (...) {
-            const std::lock_guard<std::mutex> lock(failure_mutex);
-            if (!failure) failure = std::current_exception();
+            fail(std::current_exception());
         }
     };
     std::vector<std::thread> threads;
-    for (int w = 0; w < workers && static_cast<std::size_t>(w) < n; ++w) threads.emplace_back(take_instances);
+    try {
+        for (int w = 0; w < workers && static_cast<std::size_t>(w) < n; ++w) threads.emplace_back(take_instances);
+    } catch (...) {  // no more threads to be had: the ones started stop, then it is raised
+        fail(std::current_exception());
+    }
     for (std::thread& t : threads) t.join();
     if (failure) std::rethrow_exception(failure);
     for (std::size_t k = 0; k < n; ++k) {
@@ -98,11 +109,16 @@ void run_all(Run& run, int workers, const std::atomic<bool>& stop) {
     const auto start = Clock::now();
     const interval::ScopedFpState fp;
     run.result = search(run, workers, stop, start);
-    std::uint64_t search_boxes = run.result.stats().boxes;
-    const io::ReportStop stop_report = [&](std::size_t, std::uint64_t lift_boxes) {
+    // max_boxes as in the search: for the whole batch on one thread, per instance on several
+    // (its search's boxes and its own lift's).
+    const bool per_instance = workers > 1 && run.problems.size() > 1;
+    const std::uint64_t search_boxes = run.result.stats().boxes;
+    const io::ReportStop stop_report = [&](std::size_t instance, std::uint64_t instance_boxes, std::uint64_t lift_boxes) {
         if (stop.load()) return solve::StopReason::Interrupted;
         if (seconds_since(start) > run.config.limits.max_time_s) return solve::StopReason::MaxTime;
-        if (search_boxes + lift_boxes >= run.config.limits.max_boxes) return solve::StopReason::MaxBoxes;
+        const std::uint64_t boxes = per_instance ? run.result.instances[instance].stats.boxes + instance_boxes
+                                                 : search_boxes + lift_boxes;
+        if (boxes >= run.config.limits.max_boxes) return solve::StopReason::MaxBoxes;
         return solve::StopReason::None;
     };
     run.report = io::report_run(run.config, run.problems, run.result, stop_report);
@@ -111,7 +127,8 @@ void run_all(Run& run, int workers, const std::atomic<bool>& stop) {
 
 // Runs `body` on a thread of its own, the GIL released, polling Python's signal handlers every
 // 20 ms: a pending KeyboardInterrupt (or any exception a handler raises) sets `stop`, waits for
-// the thread and is raised.
+// the thread and is raised. Python runs signal handlers in its main thread only: a solve called
+// from another thread is not stopped by Ctrl-C (docs/user-guide.md, "From Python").
 void run_interruptible(const std::function<void()>& body, std::atomic<bool>& stop) {
     std::exception_ptr failure;
     std::optional<py::error_already_set> signal;
@@ -152,27 +169,32 @@ io::Config load(const std::string& text, const std::string& name) {
 // {"files": {name: text}, "status": ...}: the output folder of the command line for this config.
 py::dict solve_config(const std::string& config_text, const std::string& name, int workers) {
     if (workers < 1) throw py::value_error("workers: must be a whole number >= 1, got " + std::to_string(workers));
-    // The caller's floating-point state (a host may leave the rounding mode upward) must not
-    // change how the config's numbers are read either: strtod rounds in the current mode.
-    const interval::ScopedFpState fp;
     Run run{load(config_text, name), {}, {}, {}};
-    try {
-        run.problems = io::make_problems(run.config);
-    } catch (const io::ConfigError& e) {
-        throw py::value_error(e.what());
+    {
+        const interval::ScopedFpState fp;  // the domain's enclosures, whatever the caller's state
+        try {
+            run.problems = io::make_problems(run.config);
+        } catch (const io::ConfigError& e) {
+            throw py::value_error(e.what());
+        }
     }
+    // The work sets its own state on its threads; the polling thread keeps the caller's, so
+    // Python's signal handlers run as they would anywhere.
     std::atomic<bool> stop{false};
     run_interruptible([&] { run_all(run, workers, stop); }, stop);
+    std::vector<std::pair<std::string, std::string>> texts;
+    {
+        const interval::ScopedFpState fp;  // printf rounds in the current mode too
+        texts = io::output_files(run.config, run.problems, run.report, run.result);
+        texts.emplace_back("summary.json", io::summary_text(run.report.summary));
+    }
     py::dict files;
-    for (const auto& [file, text] : io::output_files(run.config, run.problems, run.report, run.result))
-        files[py::str(file)] = py::bytes(text);
-    files["summary.json"] = py::bytes(io::summary_text(run.report.summary));
+    for (const auto& [file, text] : texts) files[py::str(file)] = py::bytes(text);
     return files;
 }
 
 // The config file as read (JSON text, scalars typed), validated; ValueError naming file:line.
 std::string read_config(const std::string& path) {
-    const interval::ScopedFpState fp;
     try {
         return io::load_config(path).as_read.dump();
     } catch (const io::ConfigError& e) {

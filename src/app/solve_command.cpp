@@ -218,7 +218,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     // and --resume (from the checkpoint just saved, which holds the whole search) does it again.
     const std::uint64_t search_boxes = result.stats().boxes - resumed_boxes;
     double last_report_s = 0.0;
-    const io::ReportStop stop_report = [&](std::size_t instance, std::uint64_t lift_boxes) {
+    const io::ReportStop stop_report = [&](std::size_t instance, std::uint64_t, std::uint64_t lift_boxes) {
         const double t = std::chrono::duration<double>(Clock::now() - start).count();
         if (t - last_report_s >= progress.interval_s()) {
             last_report_s = t;

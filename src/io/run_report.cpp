@@ -49,7 +49,7 @@ RunReport report_run(const Config& config, const std::vector<model::DgpProblem>&
     std::size_t lifting = 0;
     const model::LiftStop stop_lift = [&](std::uint64_t boxes) {
         instance_boxes = boxes;
-        if (stop) result.stopped_by = stop(lifting, lift_boxes + boxes);
+        if (stop) result.stopped_by = stop(lifting, boxes, lift_boxes + boxes);
         return result.stopped_by != solve::StopReason::None;
     };
     out.solutions.resize(problems.size());

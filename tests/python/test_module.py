@@ -80,7 +80,7 @@ LENGTHS = [[7.5, 10.0, 9.5], [7.3, 10.1, 9.4], [7.7, 9.9, 9.6], [7.5, 10.2, 9.3]
 
 
 def test_a_batch_gives_each_instance_its_solutions_alone():
-    batch = cdpr_dgp.solve_batch(ROBOT1, LENGTHS, workers=2, tension_max=2.0)
+    batch = cdpr_dgp.solve_batch(ROBOT1, LENGTHS, workers=np.int64(2), tension_max=2.0)
     assert batch.status == "complete" and len(batch.instances) == len(LENGTHS)
     assert list(batch.solutions.dtype.names[:5]) == ["instance", "rho1", "rho2", "rho3", "id"]
     for k, lengths in enumerate(LENGTHS):
@@ -90,6 +90,15 @@ def test_a_batch_gives_each_instance_its_solutions_alone():
         for name in alone.dtype.names:
             assert np.array_equal(mine[name], alone[name]), (k, name)
         assert np.all(mine["rho1"] == lengths[0])
+
+
+def test_max_boxes_counts_per_instance_on_several_threads():
+    # A budget above every instance's own boxes: each search and its report complete.
+    alone = [cdpr_dgp.solve(ROBOT1, l, tension_max=2.0) for l in LENGTHS]
+    budget = max(r.stats["boxes"] for r in alone) + 10
+    r = cdpr_dgp.solve_batch(ROBOT1, LENGTHS, workers=2, tension_max=2.0, options={"solver.max_boxes": budget})
+    assert r.status == "complete", r.summary.get("pending")
+    assert len(r.solutions) == sum(len(a.solutions) for a in alone)
 
 
 def test_threads_give_the_serial_answer():
@@ -112,6 +121,9 @@ def test_threads_give_the_serial_answer():
     (lambda: cdpr_dgp.solve("robot.yaml", [1, 2, 3]), "robot: expected a cdpr_dgp.Robot"),
     (lambda: cdpr_dgp.solve_batch(ROBOT1, LENGTHS, workers=0), "workers: expected a whole number >= 1"),
     (lambda: cdpr_dgp.solve_batch(ROBOT1, []), "lengths: expected at least one triple"),
+    (lambda: cdpr_dgp.solve_batch(EXAMPLE1), "solve_batch needs the lengths"),
+    (lambda: cdpr_dgp.solve(ROBOT1, [7.5, True, 9.5]), "lengths: expected 3 numbers"),
+    (lambda: cdpr_dgp.solve(ROBOT1, [7.5, 10, -3]), "cables.lengths[2]: must be > 0, got '-3'"),
     (lambda: cdpr_dgp.solve(cdpr_dgp.Robot([[0, 0, 0], [1, 0, 0], [2, 0, 0]], ROBOT1.platform,
                                            ROBOT1.center_of_mass, ROBOT1.load), [7.5, 10, 9.5]), "robot: robot.base"),
     (lambda: cdpr_dgp.Robot([[0, 0, 0], [1, 0, 0]], ROBOT1.platform, ROBOT1.center_of_mass, ROBOT1.load), "base: expected 3 points"),

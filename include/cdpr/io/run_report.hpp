@@ -20,9 +20,11 @@ namespace cdpr::io {
 // std::invalid_argument becomes a located ConfigError.
 std::vector<model::DgpProblem> make_problems(const Config& config);
 
-// Polled during the report phase of a complete search: the instance being lifted and the lift's
-// boxes so far (all instances); returns why to stop (StopReason::None: go on).
-using ReportStop = std::function<solve::StopReason(std::size_t instance, std::uint64_t lift_boxes)>;
+// Polled during the report phase of a complete search: the instance being lifted, its lift's
+// boxes so far and the lift's boxes so far of all instances; returns why to stop
+// (StopReason::None: go on).
+using ReportStop =
+    std::function<solve::StopReason(std::size_t instance, std::uint64_t instance_boxes, std::uint64_t lift_boxes)>;
 
 struct RunReport {
     std::vector<std::vector<model::ReportedSolution>> solutions;  // per instance, sorted by point
