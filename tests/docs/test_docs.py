@@ -17,8 +17,9 @@ Usage: test_docs.py SOURCE_DIR BUILD_DIR [--list]
     order, so one that reads an earlier one's output (scripts/plot on sweep.csv, --resume of a
     checkpoint, scripts/plot_poses) finds it.
 
-    Skipped, as placeholders: a command with an argument that names a file the repository does
-    not have. An argument is a path when it holds a '/' or ends in .yaml, .yml, .csv, .json,
+    Skipped, as placeholders: a command with an argument that names a file the scratch copy does
+    not have when the command's turn comes (an earlier command may have made it: a venv's
+    bin/pip). An argument is a path when it holds a '/' or ends in .yaml, .yml, .csv, .json,
     .checkpoint or .png; it is not checked when it is an output (the value of --out, -o or
     --csv, or under results/) or under build/ (a missing binary there is a failure). An
     absolute path (/opt/openmpi) names another machine's files and is always a placeholder.
@@ -180,8 +181,10 @@ def plan(source):
             bare = without_comment(command)
             seen.add(bare)
             missing = missing_file(command, source)
-            if missing:
+            if missing and os.path.isabs(missing):
                 steps.append((doc, line, command, f"placeholder ({missing} is not in the repository)", None))
+            elif missing:  # perhaps made by an earlier command: checked again when its turn comes
+                steps.append((doc, line, command, f"run if an earlier command makes {missing}", command))
             elif bare in SHRINK:
                 run, why = SHRINK[bare]
                 steps.append((doc, line, command, f"shrunk ({why}): {run}", run))
@@ -288,6 +291,10 @@ def main():
             where = f"{doc}:{line}"
             if runnable is None:
                 print(f"{where}: skipped, {what}: {command}")
+                continue
+            missing = missing_file(command, root)
+            if missing:
+                print(f"{where}: skipped, placeholder ({missing} is not in the scratch copy): {command}")
                 continue
             runnable = real_paths_for_cmake(runnable, source, build)
             want = expected_status(command)
