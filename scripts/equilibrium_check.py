@@ -6,7 +6,8 @@ center_of_mass, load: lists of numbers as in a config; lengths: the cable length
 the platform's rotation from the three points and checks, in the input frame: the cable lengths,
 the distances of the platform points, the tensions >= 0, and the balance of the cable forces
 (tau_i / rho_i)(A_i - b_i) and the load at G, forces and moments about A1; every test relative
-to the robot's own scale.
+to the robot's own scale. With `slack` (0, 1, 2: a cable of a two-taut equilibrium,
+search.slack_cables) that cable's tension must be 0 and its distance at most its length.
 """
 import math
 
@@ -36,13 +37,18 @@ def center_of_mass(robot, b):
     return add(b[0], add(add(scale(local[0], fb[0]), scale(local[1], fb[1])), scale(local[2], fb[2])))
 
 
-def problems(robot, point, tolerance=1e-9):
+def problems(robot, point, tolerance=1e-9, slack=None):
     a, bp, rho, load = robot["base"], robot["platform"], robot["lengths"], robot["load"]
     b = [list(point[3 * i:3 * i + 3]) for i in range(3)]
     tau = point[9:12]
     out = []
     for i in range(3):
-        if abs(norm(sub(b[i], a[i])) - rho[i]) > tolerance * rho[i]:
+        if i == slack:
+            if tau[i] != 0:
+                out.append(f"cable {i + 1} is slack but its tension is {tau[i]!r}")
+            if norm(sub(b[i], a[i])) > rho[i] * (1 + tolerance):
+                out.append(f"cable {i + 1} is slack but its distance {norm(sub(b[i], a[i]))!r} exceeds its length {rho[i]!r}")
+        elif abs(norm(sub(b[i], a[i])) - rho[i]) > tolerance * rho[i]:
             out.append(f"cable {i + 1} has length {norm(sub(b[i], a[i]))!r}, not {rho[i]!r}")
         for j in range(i + 1, 3):
             want = norm(sub(bp[j], bp[i]))

@@ -9,7 +9,7 @@ import tempfile
 import numpy as np
 
 # Columns of the CSV files that are text or counts (int64); the rest are float64.
-_TEXT_COLUMNS = {"status", "stability", "boundary"}
+_TEXT_COLUMNS = {"status", "stability", "boundary", "taut"}
 _INT_COLUMNS = {"id", "instance", "solutions", "certified", "uncertain", "boxes", "pending_boxes"}
 
 

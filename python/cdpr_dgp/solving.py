@@ -15,6 +15,7 @@ _KEYS = {
     "tension_max": "search.tension_max",
     "domain": "search.domain",
     "max_time": "solver.max_time",
+    "slack_cables": "search.slack_cables",
 }
 
 
@@ -117,18 +118,17 @@ def solve(robot, lengths=None, *, formulation=None, epsilon=None, tension_max=No
     N (search.tension_max; default none: tensions in [0, inf)); domain, bounds of the unknowns,
     {"x1": [lo, hi], ..., "tau3": [lo, hi]} in the base frame (search.domain); max_time, seconds
     after which the search stops, with status "incomplete" (solver.max_time); options, any other
-    config key by its path, {"solver.shaving": True}. slack_cables is not available yet (the
-    command line does not have it either). A batch config (cables.batch) is solved as the
+    config key by its path, {"solver.shaving": True}; slack_cables=True also finds the
+    equilibria with one cable slack (search.slack_cables: the taut and slack1..3 columns). A batch config (cables.batch) is solved as the
     command line does, one instance after the other.
 
     Raises ValueError for bad input, naming the argument and the config key; Ctrl-C
     (KeyboardInterrupt) stops the search at its next chunk of bisections when solve is called
     from Python's main thread (Python runs signal handlers there only).
     """
-    if slack_cables:
-        raise ValueError("slack_cables: solving with slack cables is not available yet (search.slack_cables does not exist)")
     data, name, set_by = _config(robot, lengths, False, dict(formulation=formulation, epsilon=epsilon,
-                                 tension_max=tension_max, domain=domain, max_time=max_time), options)
+                                 tension_max=tension_max, domain=domain, max_time=max_time,
+                                 slack_cables=slack_cables), options)
     return _run(data, name, set_by, 1)
 
 
@@ -144,8 +144,6 @@ def solve_batch(robot, lengths=None, *, workers=None, formulation=None, epsilon=
     The other arguments are solve()'s. max_time counts from the call for all instances together;
     with workers > 1, solver.max_boxes (options) counts per instance.
     """
-    if slack_cables:
-        raise ValueError("slack_cables: solving with slack cables is not available yet (search.slack_cables does not exist)")
     if workers is None:
         workers = os.cpu_count() or 1
     try:
@@ -158,5 +156,6 @@ def solve_batch(robot, lengths=None, *, workers=None, formulation=None, epsilon=
     if lengths is None and isinstance(robot, Config) and "batch" not in robot.data.get("cables", {}):
         raise ValueError("lengths: solve_batch needs the lengths, or a Config with cables.batch (use solve for one instance)")
     data, name, set_by = _config(robot, lengths, True, dict(formulation=formulation, epsilon=epsilon,
-                                 tension_max=tension_max, domain=domain, max_time=max_time), options)
+                                 tension_max=tension_max, domain=domain, max_time=max_time,
+                                 slack_cables=slack_cables), options)
     return _run(data, name, set_by, workers)

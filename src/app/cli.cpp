@@ -11,7 +11,7 @@ found by interval branch-and-contract, each enclosed in a small box and certifie
 Usage:
   cdpr-dgp solve CONFIG.yaml [--out DIR] [--quiet] [--formulation F] [--bisections-per-job N]
                  [--resume FILE] [--trace] [--wide] [--set KEY=VALUE ...] [--epsilon X] [--max-time S]
-                 [--max-boxes N] [--tension-max T]
+                 [--max-boxes N] [--tension-max T] [--slack-cables]
   mpirun -np K cdpr-dgp solve CONFIG.yaml ...   (rank 0: master, ranks 1..K-1: workers)
   cdpr-dgp check CONFIG.yaml [--formulation F] [--set KEY=VALUE ...] [--epsilon X] ...
   cdpr-dgp --help | --version
@@ -54,6 +54,8 @@ Options:
   --epsilon X, --max-time S, --max-boxes N, --tension-max T
                       Short for --set solver.epsilon=X, solver.max_time=S, solver.max_boxes=N,
                       search.tension_max=T.
+  --slack-cables      Also find the equilibria with one cable slack (short for --set
+                      search.slack_cables=true; docs/user-guide.md, "Slack cables").
   --trace             solve under mpirun: record every job (worker, times, boxes, message sizes) in
                       DIR/trace.csv, for scripts/trace-model (sets parallel.trace).
   -h, --help          Show this help and exit.
@@ -109,6 +111,8 @@ CliArgs parse_args(const std::vector<std::string>& args) {
             a.quiet = true;
         } else if (s == "--trace") {
             a.trace = true;
+        } else if (s == "--slack-cables") {
+            a.overrides.push_back({"search.slack_cables", "true"});
         } else if (s == "--wide") {
             a.wide = true;
         } else if (s == "-o" || s == "--out") {

@@ -54,9 +54,9 @@ std::vector<solve::DriveState> resumed_states(const fs::path& file, const io::Co
                               c.config + "; " + key + " differs in " + config.path.string() +
                               "): resume it with the config it was written for");
     }
-    if (c.states.size() != config.lengths.size())  // cannot happen with the same identity
+    if (c.states.size() != config.problem_count())  // cannot happen with the same identity
         throw io::ConfigError("--resume: " + file.string() + ": the checkpoint holds " + std::to_string(c.states.size()) +
-                              " instances, the config " + std::to_string(config.lengths.size()));
+                              " searches, the config " + std::to_string(config.problem_count()));
     return std::move(c.states);
 }
 

@@ -8,17 +8,21 @@ namespace cdpr::app {
 namespace {
 
 // 99 columns: id, status, G (m), roll, pitch, yaw (degrees), the tensions (N) and the stability.
+// With slack cables (search.slack_cables) a column taut follows: the taut cables, 123, 23, 13, 12.
 void print_compact(std::ostream& out, const std::vector<model::ReportedSolution>& solutions) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "%3s %-9s %8s %8s %8s %6s %6s %6s %8s %8s %8s  %s", "id", "status", "gx", "gy", "gz",
-                  "roll", "pitch", "yaw", "tau1", "tau2", "tau3", "stability");
+    bool any_slack = false;
+    for (const model::ReportedSolution& s : solutions) any_slack = any_slack || s.slack_cable >= 0;
+    std::snprintf(buf, sizeof buf, "%3s %-9s %8s %8s %8s %6s %6s %6s %8s %8s %8s  %-9s%s", "id", "status", "gx", "gy", "gz",
+                  "roll", "pitch", "yaw", "tau1", "tau2", "tau3", "stability", any_slack ? "  taut" : "");
     out << buf << '\n';
     for (std::size_t k = 0; k < solutions.size(); ++k) {
         const model::ReportedSolution& s = solutions[k];
-        std::snprintf(buf, sizeof buf, "%3zu %-9s %8.3f %8.3f %8.3f %6.1f %6.1f %6.1f %8.4g %8.4g %8.4g  %s", k + 1,
+        std::snprintf(buf, sizeof buf, "%3zu %-9s %8.3f %8.3f %8.3f %6.1f %6.1f %6.1f %8.4g %8.4g %8.4g  %-9s%s%s", k + 1,
                       solve::to_string(s.status), s.center_of_mass(0), s.center_of_mass(1), s.center_of_mass(2),
                       s.roll_pitch_yaw_deg[0], s.roll_pitch_yaw_deg[1], s.roll_pitch_yaw_deg[2], s.point[9], s.point[10],
-                      s.point[11], model::to_string(s.stability));
+                      s.point[11], model::to_string(s.stability), any_slack ? "  " : "",
+                      any_slack ? io::kTautSets[static_cast<std::size_t>(s.slack_cable + 1)] : "");
         out << buf << (s.boundary.empty() ? "" : "  " + s.boundary) << '\n';
     }
 }

@@ -27,7 +27,7 @@ const std::vector<std::string> kCablesKeys = {"lengths", "batch"};
 const std::vector<std::string> kBatchKeys = {"lengths", "grid"};
 const std::vector<std::string> kGridKeys = {"rho1", "rho2", "rho3"};
 constexpr std::size_t kMaxInstances = 100000;  // each instance has its own System (~10 kB)
-const std::vector<std::string> kSearchKeys = {"tension_max", "domain"};
+const std::vector<std::string> kSearchKeys = {"tension_max", "domain", "slack_cables"};
 const std::vector<std::string> kSolverKeys = {"formulation",    "epsilon",       "shaving_delta",
                                               "shaving",        "bisector",      "max_time",
                                               "max_boxes",      "hc4_equations", "shaving_equations",
@@ -152,9 +152,11 @@ void read_domain(const YamlField& domain, model::ProblemSpec& spec) {
     }
 }
 
-void read_search(const YamlField& search, model::ProblemSpec& spec) {
+void read_search(const YamlField& search, Config& c) {
+    model::ProblemSpec& spec = c.spec;
     if (search.is_null()) return;  // "search:" with nothing under it
     search.expect_map(kSearchKeys);
+    if (auto f = search.optional("slack_cables")) c.slack_cables = f->boolean();
     if (auto f = search.optional("tension_max")) spec.tension_max = f->positive_number();
     if (auto f = search.optional("domain"); f && !f->is_null()) read_domain(*f, spec);
 }
@@ -249,6 +251,12 @@ std::string key_of_geometry_error(const std::string& message) {
 model::ProblemSpec Config::instance(std::size_t k) const {
     model::ProblemSpec s = spec;
     for (int i = 0; i < 3; ++i) s.instance.lengths[i] = lengths.at(k)[i];
+    return s;
+}
+
+model::ProblemSpec Config::sub_problem(std::size_t p) const {
+    model::ProblemSpec s = instance(p / problems_per_instance());
+    s.slack_cable = static_cast<int>(p % problems_per_instance()) - 1;
     return s;
 }
 
@@ -353,7 +361,7 @@ Config load_validated(Config& c, const YAML::Node& root, const std::string& name
     top.expect_map(kTopKeys);
     read_robot(top.required("robot"), c.spec.instance);
     read_cables(top.required("cables"), c);
-    if (auto f = top.optional("search")) read_search(*f, c.spec);
+    if (auto f = top.optional("search")) read_search(*f, c);
     c.formulation_chosen_by.clear();
     if (auto f = top.optional("solver")) read_solver(*f, c);
     if (auto f = top.optional("parallel")) read_parallel(*f, c);

@@ -1,6 +1,7 @@
 #include "cdpr/io/pending_csv.hpp"
 
 #include "cdpr/io/solutions_csv.hpp"
+#include "cdpr/io/summary_json.hpp"
 
 namespace cdpr::io {
 
@@ -31,6 +32,18 @@ void write_batch_pending_csv(std::ostream& out, const std::vector<std::string>& 
     for (std::size_t k = 0; k < boxes.size(); ++k)
         for (const interval::Box& b : boxes[k]) {
             out << k << ',';
+            write_box(out, b);
+        }
+}
+
+void write_sub_problem_pending_csv(std::ostream& out, const std::vector<std::string>& names,
+                                   const std::vector<std::vector<interval::Box>>& boxes, bool batch) {
+    out << (batch ? "instance,taut," : "taut,");
+    write_header(out, names);
+    for (std::size_t p = 0; p < boxes.size(); ++p)
+        for (const interval::Box& b : boxes[p]) {
+            if (batch) out << p / 4 << ',';
+            out << kTautSets[p % 4] << ',';
             write_box(out, b);
         }
 }

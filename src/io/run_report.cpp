@@ -12,10 +12,11 @@ namespace cdpr::io {
 
 std::vector<model::DgpProblem> make_problems(const Config& config) {
     std::vector<model::DgpProblem> out;
-    out.reserve(config.lengths.size());
-    for (std::size_t k = 0; k < config.lengths.size(); ++k) {
+    out.reserve(config.problem_count());
+    for (std::size_t p = 0; p < config.problem_count(); ++p) {
+        const std::size_t k = p / config.problems_per_instance();
         try {
-            out.emplace_back(config.instance(k));
+            out.emplace_back(config.sub_problem(p));
         } catch (const std::invalid_argument& e) {
             if (!config.batch) throw ConfigError(config.locate(e.what()));
             const auto& l = config.lengths[k];
@@ -52,10 +53,12 @@ RunReport report_run(const Config& config, const std::vector<model::DgpProblem>&
         if (stop) result.stopped_by = stop(lifting, boxes, lift_boxes + boxes);
         return result.stopped_by != solve::StopReason::None;
     };
-    out.solutions.resize(problems.size());
+    const std::size_t per = config.problems_per_instance();
+    out.solutions.resize(config.lengths.size());
+    std::vector<InstanceSummary> instances(config.lengths.size());
     for (std::size_t k = 0; k < problems.size(); ++k) {
         solve::DriveResult& r = result.instances[k];
-        std::vector<model::ReportedSolution>& reported = out.solutions[k];
+        std::vector<model::ReportedSolution> reported;
         lifting = k;
         std::optional<std::vector<solve::Solution>> lifted;
         if (!out.report_stopped) {
@@ -70,27 +73,39 @@ RunReport report_run(const Config& config, const std::vector<model::DgpProblem>&
             else if (std::optional<model::ReportedSolution> rep = problems[k].report((*lifted)[j]))
                 reported.push_back(*rep);
         }
-        if (out.report_stopped) {  // this instance's solutions are not all reported
+        if (out.report_stopped) {  // this search's solutions are not all reported
             r.stopped_by = result.stopped_by;
             reported.clear();
         }
-        sort_by_point(reported);
-        InstanceSummary i;
-        i.lengths = config.lengths[k];
-        i.status = status_name(r.stopped_by);
+        // Instance k / per gathers its searches (one, or four with slack cables).
+        InstanceSummary& i = instances[k / per];
+        if (k % per == 0) {
+            i.lengths = config.lengths[k / per];
+            i.status = status_name(r.stopped_by);
+        } else if (r.stopped_by != solve::StopReason::None && i.status == "complete") {
+            i.status = status_name(r.stopped_by);
+        }
         for (const model::ReportedSolution& s : reported) {
             (s.status == solve::SolutionStatus::Certified ? i.certified : i.uncertain)++;
             if (!s.boundary.empty()) ++i.boundary;
             if (s.verified) ++i.verified;
+            ++i.by_taut[static_cast<std::size_t>(s.slack_cable + 1)];
         }
-        i.boxes = r.stats.boxes;
-        i.pending_boxes = r.pending.size();
+        i.boxes += r.stats.boxes;
+        i.pending_boxes += r.pending.size();
+        std::vector<model::ReportedSolution>& all = out.solutions[k / per];
+        all.insert(all.end(), reported.begin(), reported.end());
+        if (k % per == per - 1) sort_by_point(all);
+    }
+    for (const InstanceSummary& i : instances) {
         summary.certified += i.certified;
         summary.uncertain += i.uncertain;
         summary.boundary += i.boundary;
         summary.verified += i.verified;
-        if (config.batch) summary.instances.push_back(i);
+        for (std::size_t t = 0; t < 4; ++t) summary.by_taut[t] += i.by_taut[t];
     }
+    summary.slack_cables = config.slack_cables;
+    if (config.batch) summary.instances = instances;
     const model::DgpProblem& first = problems[0];
     summary.status = status_name(result.stopped_by);
     summary.stopped_in = out.report_stopped ? "report" : "search";
@@ -117,14 +132,22 @@ std::vector<std::pair<std::string, std::string>> output_files(const Config& conf
         files.emplace_back(name, o.str());
     };
     const std::vector<std::string>& names = problems[0].system().names;
-    if (config.batch) {
+    std::vector<std::vector<interval::Box>> pending;
+    for (const solve::DriveResult& r : result.instances) pending.push_back(r.pending);
+    if (config.slack_cables) {
+        if (config.batch) {
+            add("solutions.csv", [&](std::ostream& o) { write_batch_solutions_csv(o, report.solutions, config.lengths); });
+            add("instances.csv", [&](std::ostream& o) { write_instances_csv(o, report.summary.instances, true); });
+        } else {
+            add("solutions.csv", [&](std::ostream& o) { write_solutions_csv(o, report.solutions[0]); });
+        }
+        if (!result.complete())
+            add("pending.csv", [&](std::ostream& o) { write_sub_problem_pending_csv(o, names, pending, config.batch); });
+    } else if (config.batch) {
         add("solutions.csv", [&](std::ostream& o) { write_batch_solutions_csv(o, report.solutions, config.lengths); });
         add("instances.csv", [&](std::ostream& o) { write_instances_csv(o, report.summary.instances); });
-        if (!result.complete()) {
-            std::vector<std::vector<interval::Box>> pending;
-            for (const solve::DriveResult& r : result.instances) pending.push_back(r.pending);
+        if (!result.complete())
             add("pending.csv", [&](std::ostream& o) { write_batch_pending_csv(o, names, pending); });
-        }
     } else {
         add("solutions.csv", [&](std::ostream& o) { write_solutions_csv(o, report.solutions[0]); });
         if (!result.complete())

@@ -1,5 +1,7 @@
 #include "cdpr/io/solutions_csv.hpp"
 
+#include "cdpr/io/summary_json.hpp"
+
 #include <algorithm>
 #include <cstdio>
 
@@ -25,7 +27,7 @@ std::string solutions_csv_header() {
     for (const char* n : model::kUnknownNames) h += std::string(",") + n;
     h += ",status,width,residual";
     for (const char* n : model::kUnknownNames) h += std::string(",") + n + "_lo," + n + "_hi";
-    h += ",stability,eig1,eig2,eig3,roll,pitch,yaw,gx,gy,gz,boundary";
+    h += ",stability,eig1,eig2,eig3,roll,pitch,yaw,gx,gy,gz,boundary,taut,slack1,slack2,slack3,eig4";
     return h;
 }
 
@@ -37,10 +39,12 @@ void write_row(std::ostream& out, std::size_t id, const model::ReportedSolution&
     out << ',' << solve::to_string(s.status) << ',' << csv_number(s.width) << ',' << csv_number(s.residual);
     for (const interval::Interval& e : s.enclosure) out << ',' << csv_number(e.lo()) << ',' << csv_number(e.hi());
     out << ',' << model::to_string(s.stability);
-    for (double v : s.eigenvalues) out << ',' << csv_number(v);
+    for (int k = 0; k < 3; ++k) out << ',' << csv_number(s.eigenvalues[k]);
     for (double v : s.roll_pitch_yaw_deg) out << ',' << csv_number(v);
     for (int c = 0; c < 3; ++c) out << ',' << csv_number(s.center_of_mass(c));
-    out << ',' << s.boundary << '\n';
+    out << ',' << s.boundary << ',' << kTautSets[static_cast<std::size_t>(s.slack_cable + 1)];
+    for (int j = 0; j < 3; ++j) out << ',' << csv_number(j == s.slack_cable ? s.slack_margin : 0.0);
+    out << ',' << csv_number(s.eigenvalues[3]) << '\n';
 }
 
 }  // namespace

@@ -13,6 +13,13 @@ nlohmann::ordered_json box_json(const std::vector<std::string>& names, const int
     return out;
 }
 
+// {"123": n, "23": n, "13": n, "12": n}
+nlohmann::ordered_json taut_counts(const std::array<std::size_t, 4>& by_taut) {
+    nlohmann::ordered_json t;
+    for (std::size_t k = 0; k < 4; ++k) t[kTautSets[k]] = by_taut[k];
+    return t;
+}
+
 }  // namespace
 
 nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::ordered_json& provenance) {
@@ -25,6 +32,7 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
                    {"uncertain", run.uncertain},
                    {"boundary", run.boundary},
                    {"verified", run.verified}};
+    if (run.slack_cables) j["counts"]["taut"] = taut_counts(run.by_taut);
     j["stats"] = {{"boxes", run.stats.boxes},
                   {"bisections", run.stats.bisections},
                   {"contractions", run.stats.contractions},
@@ -78,6 +86,7 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
                             {"verified", i.verified},
                             {"boxes", i.boxes},
                             {"pending_boxes", i.pending_boxes}});
+            if (run.slack_cables) list.back()["taut"] = taut_counts(i.by_taut);
         }
         j["instances"] = {{"count", run.instances.size()}, {"file", "instances.csv"}, {"list", list}};
     }
@@ -86,13 +95,19 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
     return j;
 }
 
-void write_instances_csv(std::ostream& out, const std::vector<InstanceSummary>& instances) {
-    out << "instance,rho1,rho2,rho3,status,solutions,certified,uncertain,boxes,pending_boxes\n";
+void write_instances_csv(std::ostream& out, const std::vector<InstanceSummary>& instances, bool slack_cables) {
+    out << "instance,rho1,rho2,rho3,status,solutions,certified,uncertain,boxes,pending_boxes";
+    if (slack_cables)
+        for (const char* t : kTautSets) out << ",taut" << t;
+    out << '\n';
     for (std::size_t k = 0; k < instances.size(); ++k) {
         const InstanceSummary& i = instances[k];
         out << k << ',' << csv_number(i.lengths[0]) << ',' << csv_number(i.lengths[1]) << ',' << csv_number(i.lengths[2])
             << ',' << i.status << ',' << i.certified + i.uncertain << ',' << i.certified << ',' << i.uncertain << ','
-            << i.boxes << ',' << i.pending_boxes << '\n';
+            << i.boxes << ',' << i.pending_boxes;
+        if (slack_cables)
+            for (std::size_t n : i.by_taut) out << ',' << n;
+        out << '\n';
     }
 }
 

@@ -107,7 +107,7 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
     : spec_(spec),
       frame_(validated(spec.instance).robot),
       robot_(CanonicalRobot::from(spec.instance, frame_)),
-      check_(spec.instance) {
+      check_(spec.instance, spec.slack_cable) {
     const interval::ScopedFpState fp;  // the domain's enclosures below
     const Instance& in = spec.instance;
     // No cap by default: the tensions are searched in [0, +inf) (tension_filter.hpp bounds them
@@ -135,25 +135,44 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
         requested_[i] = spec.domain[i].value_or(Interval(0.0, tension_max_));
         canonical[i] = {interval::tight_div(requested_[i].lo(), Q).lo(), interval::tight_div(requested_[i].hi(), Q).hi()};
     }
+    const int slack = spec.slack_cable;
+    if (slack < -1 || slack > 2) throw std::invalid_argument("the slack cable must be 1, 2 or 3");
+    if (slack >= 0) {  // its slot: s = rho^2 - |b - a|^2 in [0, rho^2] (m^2, no load units)
+        requested_[9 + slack] = canonical[9 + slack] = Interval(0.0, robot_.exact.rho2[slack].hi());
+        spec_.formulation = Formulation::R1;
+    }
     for (int i = 0; i < kUnknowns; ++i)
         if (requested_[i].is_empty() || canonical[i].is_empty())
             throw std::invalid_argument(std::string("search.domain.") + kUnknownNames[i] +
                                         ": the bounds leave nothing to search (lower > upper, or outside the reach of the cable)");
-    r1_ = build_r1(robot_, canonical);
-    const std::array<double, 3> cap{canonical[9].hi(), canonical[10].hi(), canonical[11].hi()};
+    r1_ = build_r1(robot_, canonical, false, slack);
+    std::array<double, 3> cap{canonical[9].hi(), canonical[10].hi(), canonical[11].hi()};
+    if (slack >= 0) {
+        // The tensions of the two taut cables, with the slack one's held at 0 (its slot lent to
+        // the sweep, then given back its slack variable). The filters for unbounded tensions
+        // are R1's with three taut cables: not used here.
+        cap[slack] = std::numeric_limits<double>::infinity();
+        r1_.box_filter = [robot = robot_, cap, slack](Box& b) {
+            const Interval s = b[9 + slack];
+            b[9 + slack] = Interval(0.0);
+            const solve::FilterResult f = contract_tensions(robot, b, cap);
+            b[9 + slack] = s;
+            return f;
+        };
+    }
     Box pose_domain(9);
     for (int i = 0; i < 9; ++i) pose_domain[i] = canonical[i];
     auto minors = std::make_shared<const UnboundedTensionMinors>(robot_, pose_domain, spec.r2_tensions);
-    r1_.box_filter = [robot = robot_, cap, directions = TensionDirectionFilter(robot_), minors](Box& b) {
+    if (slack < 0) r1_.box_filter = [robot = robot_, cap, directions = TensionDirectionFilter(robot_), minors](Box& b) {
         const solve::FilterResult f = contract_tensions(robot, b, cap);
         if (f != solve::FilterResult::Kept || b.bounded()) return f;
         // Tensions still unbounded (no cap): what holds at an equilibrium with any tensions.
         if (!directions.contract(b) || !minors->contract(b)) return solve::FilterResult::Empty;
         return f;
     };
-    const Formulation f = spec.formulation;
+    const Formulation f = spec_.formulation;
     if (f == Formulation::R1) {
-        system_ = build_r1(robot_, canonical, spec.redundant_equations);
+        system_ = build_r1(robot_, canonical, spec.redundant_equations && slack < 0, slack);
         system_.box_filter = r1_.box_filter;
     } else {
         // The pose unknowns only; the tensions enter through the filter, over the same range as R1's.
@@ -164,8 +183,8 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
     }
     const std::vector<std::string>& hc4 =
         spec.hc4_equations.empty() ? default_hc4_equations(f, spec.redundant_equations, spec.r2_tensions) : spec.hc4_equations;
-    system_.hc4_equations = equation_indices(hc4, spec, "solver.hc4_equations");
-    system_.shaving_equations = equation_indices(spec.shaving_equations, spec, "solver.shaving_equations");
+    system_.hc4_equations = equation_indices(hc4, spec_, "solver.hc4_equations");
+    system_.shaving_equations = equation_indices(spec.shaving_equations, spec_, "solver.shaving_equations");
 }
 
 std::vector<solve::Solution> DgpProblem::lift(const std::vector<solve::Solution>& found,
@@ -200,7 +219,13 @@ std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) con
         }
     }
     const double Q = robot_.load_newtons;  // canonical tensions are in units of |load|
+    const int slack = spec_.slack_cable;
     for (int i = 9; i < 12; ++i) {
+        if (i == 9 + slack) {  // the slack variable s_j (m^2), the same in both frames
+            r.point[i] = s.point[i];
+            r.enclosure[i] = s.enclosure[i];
+            continue;
+        }
         r.point[i] = s.point[i] * Q;
         r.enclosure[i] = {interval::tight_mul(s.enclosure[i].lo(), Q).lo(), interval::tight_mul(s.enclosure[i].hi(), Q).hi()};
     }
@@ -219,16 +244,19 @@ std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) con
     }
     r.width = 0.0;
     for (const Interval& e : r.enclosure) r.width = std::max(r.width, e.width());
-    const auto f = r1_residuals(robot_, s.point.data());
+    const auto f = r1_residuals(robot_, s.point.data(), slack);
     r.residual = 0.0;
     for (double v : f) r.residual = std::max(r.residual, std::fabs(v));
 
+    const std::string slack_name = "slack" + std::to_string(slack + 1);
     for (int i = 0; i < kUnknowns; ++i) {
         const Interval& asked = requested_[i];
         const Interval& e = r.enclosure[i];
         if (interval::intersect(asked, e).is_empty()) return std::nullopt;
-        if (e.lo() < asked.lo()) append_bound(r.boundary, kUnknownNames[i], ">=", asked.lo());
-        if (e.hi() > asked.hi()) append_bound(r.boundary, kUnknownNames[i], "<=", asked.hi());
+        // The slack variable's bound s >= 0 is the slack cable's |b - A| <= rho: "slack3>=0".
+        const char* name = i == 9 + slack ? slack_name.c_str() : kUnknownNames[i];
+        if (e.lo() < asked.lo()) append_bound(r.boundary, name, ">=", i == 9 + slack ? 0.0 : asked.lo());
+        if (e.hi() > asked.hi() && i != 9 + slack) append_bound(r.boundary, name, "<=", asked.hi());
         r.point[i] = std::clamp(r.point[i], asked.lo(), asked.hi());
     }
 
@@ -236,9 +264,9 @@ std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) con
     // platform's orientation and G (input frame).
     // An uncertain box may hold several equilibria or none: its stability is undecided.
     if (r.status == solve::SolutionStatus::Certified) {
-        const StabilityAnalysis st = analyse_stability(robot_, s.point.data());
+        const StabilityAnalysis st = analyse_stability(robot_, s.point.data(), slack);
         r.stability = st.status;
-        for (int k = 0; k < 3; ++k) r.eigenvalues[k] = st.eigenvalues[k] * Q;  // to N/m
+        for (int k = 0; k < 4; ++k) r.eigenvalues[k] = st.eigenvalues[k] * Q;  // to N/m (NaN stays NaN)
     } else {
         r.stability = Stability::Undecided;
         r.eigenvalues.fill(std::numeric_limits<double>::quiet_NaN());
@@ -250,6 +278,13 @@ std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) con
     const Vec3 g = robot_.center_of_mass(Vec3(s.point[0], s.point[1], s.point[2]), Vec3(s.point[3], s.point[4], s.point[5]),
                                          Vec3(s.point[6], s.point[7], s.point[8]));
     r.center_of_mass = frame_.to_input(g);
+    if (slack >= 0) {  // the slot back to a tension of 0, and the margin in metres
+        const Vec3& A = spec_.instance.robot.base[slack];
+        r.slack_cable = slack;
+        r.slack_margin = spec_.instance.lengths[slack] - (b[slack] - A).norm();
+        r.point[9 + slack] = 0.0;
+        r.enclosure[9 + slack] = Interval(0.0);
+    }
     return r;
 }
 

@@ -1,6 +1,7 @@
 #include "cdpr/model/formulation_r1.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "pose_terms.hpp"
 
@@ -13,23 +14,28 @@ namespace {
 
 // Equations of R1 for a numeric type T (expr::Expr or double), so the tape and the double
 // residuals come from one formula.
+// `slack` (0..2, or -1: none): that cable is slack, its tension 0 and its slot y[9 + slack]
+// the slack variable s = rho^2 - |b - a|^2 (formulation_r1.hpp).
 template <class T, class Lift>
-std::array<T, 12> r1_equations(const CanonicalRobot& r, const T* y, Lift lift) {
+std::array<T, 12> r1_equations(const CanonicalRobot& r, const T* y, Lift lift, int slack = -1) {
     const T x[3][3] = {{y[0], y[1], y[2]}, {y[3], y[4], y[5]}, {y[6], y[7], y[8]}};
     const T* tau = y + 9;
     std::array<T, 12> f;
     const auto geometric = detail::geometric_equations<T>(r, y, lift);  // (5), (6)
     std::copy(geometric.begin(), geometric.end(), f.begin());
+    if (slack >= 0) f[3 + slack] = f[3 + slack] + y[9 + slack];
     // (10): sum_i (tau_i / rho_i) [b_i - a_i; a_i x b_i] = Q [e_z; g x e_z], g x e_z = (g_y, -g_x, 0).
     T t[3];
     for (int i = 0; i < 3; ++i) t[i] = tau[i] * lift(r.exact.inv_rho[i]);
+    const int first = slack == 0 ? 1 : 0;  // the first taut cable: the sums start with it
     const auto gb1 = detail::center_of_mass_xy_from_b1<T>(r, y, lift);
     const T gx = x[0][0] + gb1[0];
     const T gy = x[0][1] + gb1[1];
     const double Q = r.load;
     for (int k = 0; k < 3; ++k) {
-        T s = (x[0][k] - lift(r.a[0](k))) * t[0];
-        for (int i = 1; i < 3; ++i) s = s + (x[i][k] - lift(r.a[i](k))) * t[i];
+        T s = (x[first][k] - lift(r.a[first](k))) * t[first];
+        for (int i = first + 1; i < 3; ++i)
+            if (i != slack) s = s + (x[i][k] - lift(r.a[i](k))) * t[i];
         f[6 + k] = k == 2 ? s - lift(Q) : s;
     }
     // Moments about the canonical origin A1: (a_i x b_i) for each cable.
@@ -39,8 +45,9 @@ std::array<T, 12> r1_equations(const CanonicalRobot& r, const T* y, Lift lift) {
         return lift(a(k1)) * x[i][k2] - lift(a(k2)) * x[i][k1];
     };
     for (int k = 0; k < 3; ++k) {
-        T s = moment(0, k) * t[0];
-        for (int i = 1; i < 3; ++i) s = s + moment(i, k) * t[i];
+        T s = moment(first, k) * t[first];
+        for (int i = first + 1; i < 3; ++i)
+            if (i != slack) s = s + moment(i, k) * t[i];
         if (k == 0) s = s - lift(Q) * gy;
         if (k == 1) s = s + lift(Q) * gx;
         f[9 + k] = s;
@@ -79,22 +86,29 @@ std::array<T, 3> screw_equations(const CanonicalRobot& r, const T* y, Lift lift)
 
 }  // namespace
 
-solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain, bool redundant) {
+solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain, bool redundant, int slack) {
+    if (slack < -1 || slack > 2) throw std::invalid_argument("build_r1: the slack cable is 0, 1, 2 or -1 (none)");
     expr::Graph graph;  // the tape copies what it needs
     Expr y[12];
     for (int i = 0; i < 12; ++i) y[i] = expr::variable(graph, i);
     auto lift = [&](const auto& c) { return expr::constant(graph, c); };
-    const auto f = r1_equations<Expr>(robot, y, lift);
+    const auto f = r1_equations<Expr>(robot, y, lift, slack);
     std::vector<Expr> extra;
-    if (redundant) {
+    if (redundant && slack < 0) {
         const auto screws = screw_equations<Expr>(robot, y, lift);
         extra.assign(screws.begin(), screws.end());
     }
-    const auto equations =
-        detail::tape_order(detail::platform_newton_rows(robot, y, lift), std::vector<Expr>(f.begin(), f.end()), extra);
+    // Newton's rows are (5) minus the two (6) of its points, times -1/2 (pose_terms.hpp): the
+    // slack cable's (6) has + s, so its rows get + s / 2.
+    std::array<Expr, 3> newton = detail::platform_newton_rows(robot, y, lift);
+    const int pairs[3][2] = {{1, 0}, {2, 0}, {2, 1}};
+    for (int k = 0; k < 3; ++k)
+        if (slack == pairs[k][0] || slack == pairs[k][1]) newton[k] = newton[k] + lift(0.5) * y[9 + slack];
+    const auto equations = detail::tape_order(newton, std::vector<Expr>(f.begin(), f.end()), extra);
     solve::System s;
     s.tape = expr::Tape(graph, equations, 12);
     s.names = {"x1", "y1", "z1", "x2", "y2", "z2", "x3", "y3", "z3", "tau1", "tau2", "tau3"};
+    if (slack >= 0) s.names[9 + slack] = "slack" + std::to_string(slack + 1) + "_sq";
     s.domain = domain;
     s.split_first = 9;  // the pose before the tensions (solve/system.hpp)
     return s;
@@ -106,8 +120,8 @@ std::vector<std::string> r1_equation_names(bool redundant) {
                                               : std::vector<std::string>{});
 }
 
-std::array<double, 12> r1_residuals(const CanonicalRobot& robot, const double* y) {
-    return r1_equations<double>(robot, y, detail::PointLift{});
+std::array<double, 12> r1_residuals(const CanonicalRobot& robot, const double* y, int slack) {
+    return r1_equations<double>(robot, y, detail::PointLift{}, slack);
 }
 
 std::array<double, 3> r1_screw_residuals(const CanonicalRobot& robot, const double* y) {

@@ -14,7 +14,7 @@ using interval::Interval;
 
 namespace {
 
-expr::Tape build_tape(const Instance& in) {
+expr::Tape build_tape(const Instance& in, int slack) {
     const interval::ScopedFpState fp;
     const Robot& r = in.robot;
     const ExactConstants exact = exact_constants(in);
@@ -28,9 +28,11 @@ expr::Tape build_tape(const Instance& in) {
     f.push_back(dist2(1, 0) - c(exact.d2_norm2));
     f.push_back(dist2(2, 0) - c(exact.d3_norm2));
     f.push_back(dist2(2, 1) - c(exact.d32_norm2));
-    for (int i = 0; i < 3; ++i)
+    for (int i = 0; i < 3; ++i) {
         f.push_back(sqr(b(i, 0) - c(r.base[i](0))) + sqr(b(i, 1) - c(r.base[i](1))) + sqr(b(i, 2) - c(r.base[i](2))) -
                     c(exact.rho2[i]));
+        if (i == slack) f.back() = f.back() + y[9 + i];  // its slot: s_j = rho_j^2 - |b_j - A_j|^2
+    }
     // Cable i pulls with (tau_i / rho_i)(A_i - b_i); the load L acts at g; moments about A1.
     Expr t[3];
     for (int i = 0; i < 3; ++i) t[i] = y[9 + i] * c(exact.inv_rho[i]);
@@ -49,13 +51,15 @@ expr::Tape build_tape(const Instance& in) {
     }
     for (int k = 0; k < 3; ++k) {
         Expr s = c(r.load(k));
-        for (int i = 0; i < 3; ++i) s = s + t[i] * pull[i][k];
+        for (int i = 0; i < 3; ++i)
+            if (i != slack) s = s + t[i] * pull[i][k];
         f.push_back(s);
     }
     for (int k = 0; k < 3; ++k) {
         const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
         Expr s = gr[k1] * c(r.load(k2)) - gr[k2] * c(r.load(k1));
-        for (int i = 0; i < 3; ++i) s = s + t[i] * (arm[i][k1] * pull[i][k2] - arm[i][k2] * pull[i][k1]);
+        for (int i = 0; i < 3; ++i)
+            if (i != slack) s = s + t[i] * (arm[i][k1] * pull[i][k2] - arm[i][k2] * pull[i][k1]);
         f.push_back(s);
     }
     return expr::Tape(g, f, 12);
@@ -63,7 +67,7 @@ expr::Tape build_tape(const Instance& in) {
 
 }  // namespace
 
-InputFrameCheck::InputFrameCheck(const Instance& instance) : tape_(build_tape(instance)) {}
+InputFrameCheck::InputFrameCheck(const Instance& instance, int slack) : tape_(build_tape(instance, slack)) {}
 
 std::optional<Box> InputFrameCheck::verify(const Box& enclosure) const {
     const interval::ScopedFpState fp;

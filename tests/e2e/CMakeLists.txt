@@ -104,6 +104,8 @@ else()
   add_test(NAME "e2e mpi: summary parallel section"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_mpi_summary.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${_ex2})
   set_tests_properties("e2e mpi: example1 K=3 same as serial" PROPERTIES TIMEOUT 900)
+  add_test(NAME "e2e mpi: slack cables on Example 2 (two-taut equilibria, MPI, resume)"
+           COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_slack_cables.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${PROJECT_SOURCE_DIR})
   add_test(NAME "e2e mpi: batch of instances same as each alone"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_batch.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${PROJECT_SOURCE_DIR})
   set_tests_properties("e2e mpi: batch of instances same as each alone" PROPERTIES TIMEOUT 900)

@@ -30,8 +30,8 @@ def check_summary(path, n):
     for key in ["schema", "status", "counts", "stats", "time", "domain", "config", "provenance"]:
         if key not in s:
             fail(f"summary.json lacks '{key}'")
-    if s["schema"] != 2 or s.get("csv_schema") != 2:
-        fail(f"schema {s['schema']}, csv_schema {s.get('csv_schema')}, not 2 and 2")
+    if s["schema"] != 2 or s.get("csv_schema") != 3:
+        fail(f"schema {s['schema']}, csv_schema {s.get('csv_schema')}, not 2 and 3")
     if s["status"] != "complete":
         fail(f"status is {s['status']}")
     if s["counts"] != {"solutions": n, "certified": n, "uncertain": 0, "boundary": 0, "verified": n}:

@@ -223,7 +223,7 @@ TEST_CASE("bad configs give one-line errors with file, line and key", "[io][conf
         {"collinear base points", variant(2, "  base: [[0, 0, 0], [1, 0, 0], [2, 0, 0]]"),
          "bad.yaml:2: robot.base: base points are collinear"},
         {"zero load", variant(5, "  load: [0, 0, 0]"), "bad.yaml:5: robot.load: load must be a non-zero force vector"},
-        {"a section that is not a map", joined({kValid.begin(), kValid.begin() + 7}) + "search: [1, 2]\n", "bad.yaml:8: search: expected a map with keys tension_max, domain, got a list of 2 items"},
+        {"a section that is not a map", joined({kValid.begin(), kValid.begin() + 7}) + "search: [1, 2]\n", "bad.yaml:8: search: expected a map with keys tension_max, domain, slack_cables, got a list of 2 items"},
         {"YAML syntax error", variant(7, "  lengths: [7.5, 10.0, 9.5"), "bad.yaml:8: YAML syntax error: end of sequence flow not found"},
         {"tab indentation", variant(7, "\tlengths: [7.5, 10.0, 9.5]"), "bad.yaml:7: YAML syntax error"},
         {"empty file", "", "bad.yaml:1: top level: the file is empty"},

@@ -1,4 +1,5 @@
 // solutions.csv, pending.csv and summary.json: exact header, order, round-trip numbers, keys.
+#include <limits>
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -25,7 +26,7 @@ model::ReportedSolution solution(double first, double second, solve::SolutionSta
     s.width = 2e-9;
     s.residual = 1.25e-15;
     s.stability = first > 0 ? model::Stability::Stable : model::Stability::Unstable;
-    s.eigenvalues = {first, 0.5, 0.75};
+    s.eigenvalues = {first, 0.5, 0.75, std::numeric_limits<double>::quiet_NaN()};
     s.roll_pitch_yaw_deg = {10.0, -20.0, 30.0};
     s.center_of_mass = model::Vec3(1.0 / 7.0, 2.0, 3.0);
     return s;
@@ -47,7 +48,7 @@ TEST_CASE("solutions.csv has the exact header", "[io][writers]") {
           "id,x1,y1,z1,x2,y2,z2,x3,y3,z3,tau1,tau2,tau3,status,width,residual,"
           "x1_lo,x1_hi,y1_lo,y1_hi,z1_lo,z1_hi,x2_lo,x2_hi,y2_lo,y2_hi,z2_lo,z2_hi,"
           "x3_lo,x3_hi,y3_lo,y3_hi,z3_lo,z3_hi,tau1_lo,tau1_hi,tau2_lo,tau2_hi,tau3_lo,tau3_hi,"
-          "stability,eig1,eig2,eig3,roll,pitch,yaw,gx,gy,gz,boundary");
+          "stability,eig1,eig2,eig3,roll,pitch,yaw,gx,gy,gz,boundary,taut,slack1,slack2,slack3,eig4");
     std::ostringstream out;
     io::write_solutions_csv(out, {});
     CHECK(out.str() == io::solutions_csv_header() + "\n");
@@ -66,7 +67,7 @@ TEST_CASE("solutions.csv rows are sorted by point, numbered from 1, and round-tr
     const std::vector<std::string> lines = split(out.str(), '\n');
     REQUIRE(lines.size() == 4);
     const std::size_t columns = split(lines[0], ',').size();
-    CHECK(columns == 1 + 12 + 3 + 24 + 11);
+    CHECK(columns == 1 + 12 + 3 + 24 + 16);
     std::vector<std::vector<std::string>> rows;
     for (std::size_t i = 1; i < lines.size(); ++i) {
         rows.push_back(split(lines[i], ','));
@@ -133,7 +134,7 @@ TEST_CASE("summary.json has the schema's keys", "[io][writers]") {
     for (const char* key : {"schema", "status", "counts", "stats", "time", "domain", "config", "provenance"})
         CHECK(j.contains(key));
     CHECK(j["schema"] == 2);
-    CHECK(j["csv_schema"] == 2);
+    CHECK(j["csv_schema"] == 3);
     CHECK(j.begin().key() == "schema");
     CHECK(j["status"] == "complete");
     CHECK_FALSE(j.contains("pending"));

@@ -5,12 +5,15 @@ compare with it (skipped without it: the module needs no binary)."""
 import os
 import signal
 import subprocess
+import sys
 import tempfile
 import threading
 import time
 
 import numpy as np
 import pytest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # two_taut_multistart
 
 import cdpr_dgp
 
@@ -88,7 +91,8 @@ def test_a_batch_gives_each_instance_its_solutions_alone():
         mine = batch.solutions[batch.solutions["instance"] == k]
         assert len(mine) == len(alone) == batch.instances[k]["solutions"]
         for name in alone.dtype.names:
-            assert np.array_equal(mine[name], alone[name]), (k, name)
+            nan = alone.dtype[name].kind == "f"  # eig4 is nan with three taut cables
+            assert np.array_equal(mine[name], alone[name], equal_nan=nan), (k, name)
         assert np.all(mine["rho1"] == lengths[0])
 
 
@@ -99,6 +103,32 @@ def test_max_boxes_counts_per_instance_on_several_threads():
     r = cdpr_dgp.solve_batch(ROBOT1, LENGTHS, workers=2, tension_max=2.0, options={"solver.max_boxes": budget})
     assert r.status == "complete", r.summary.get("pending")
     assert len(r.solutions) == sum(len(a.solutions) for a in alone)
+
+
+@needs_binary
+def test_slack_cables_as_the_binary():
+    path = os.path.join(CONFIGS, "example2.yaml")
+    mine = cdpr_dgp.solve(cdpr_dgp.load_config(path), slack_cables=True)
+    theirs = binary_files(path, "--slack-cables")
+    assert mine.files["solutions.csv"] == theirs["solutions.csv"]
+    assert set(mine.solutions["taut"]) == {"123", "23", "13", "12"}
+    assert mine.counts["taut"]["123"] == 5
+
+
+def test_two_taut_equilibria_include_those_of_a_multistart_newton():
+    import two_taut_multistart
+    config = cdpr_dgp.load_config(os.path.join(CONFIGS, "example2.yaml"))
+    r = cdpr_dgp.solve(config, slack_cables=True)
+    robot = dict(config.data["robot"], lengths=config.lengths)
+    rng = np.random.default_rng(2)
+    for slack, taut in enumerate(("23", "13", "12")):
+        mine = r.solutions[r.solutions["taut"] == taut]
+        assert len(mine) == r.counts["taut"][taut] and (mine["status"] == "certified").all()
+        roots = two_taut_multistart.count(robot, slack, 600, rng)
+        assert roots, f"the multistart found no equilibrium with cable {slack + 1} slack"
+        for root in roots:
+            d = np.abs(np.column_stack([mine[n] for n in ("x1", "y1", "z1", "x2", "y2", "z2", "x3", "y3", "z3")]) - root[:9])
+            assert (d.max(axis=1) < 1e-6).any(), (taut, root)
 
 
 def test_threads_give_the_serial_answer():
@@ -116,7 +146,7 @@ def test_threads_give_the_serial_answer():
     (lambda: cdpr_dgp.solve(ROBOT1, [7.5, 10, 9.5], tension_max=float("inf")), "not finite"),
     (lambda: cdpr_dgp.solve(ROBOT1, [7.5, 10, 9.5], domain={"x9": [0, 1]}), "domain: search.domain"),
     (lambda: cdpr_dgp.solve(ROBOT1, [7.5, 10, 9.5], options={"solver.shavng": True}), "options['solver.shavng']: solver.shavng"),
-    (lambda: cdpr_dgp.solve(ROBOT1, [7.5, 10, 9.5], slack_cables=True), "slack_cables"),
+    (lambda: cdpr_dgp.solve(ROBOT1, [7.5, 10, 9.5], slack_cables="yes"), "slack_cables: search.slack_cables"),
     (lambda: cdpr_dgp.solve(ROBOT1), "lengths: the cable lengths are needed"),
     (lambda: cdpr_dgp.solve("robot.yaml", [1, 2, 3]), "robot: expected a cdpr_dgp.Robot"),
     (lambda: cdpr_dgp.solve_batch(ROBOT1, LENGTHS, workers=0), "workers: expected a whole number >= 1"),

@@ -51,8 +51,15 @@ struct Config {
     // (`search.domain.x1: ...`), else `<file>: <message>`: locates errors found after loading,
     // e.g. by model::DgpProblem.
     std::string locate(const std::string& message) const;
+    // search.slack_cables: every instance is also solved with each cable slack in turn.
+    bool slack_cables = false;
     // The problem of instance k (the spec with its cable lengths).
     model::ProblemSpec instance(std::size_t k) const;
+    // The problems searched: per instance, all three cables taut, then (slack_cables) cable 1,
+    // 2, 3 slack (ProblemSpec::slack_cable); problem p belongs to instance p / problems_per_instance().
+    std::size_t problems_per_instance() const { return slack_cables ? 4 : 1; }
+    std::size_t problem_count() const { return lengths.size() * problems_per_instance(); }
+    model::ProblemSpec sub_problem(std::size_t p) const;
 };
 
 // A value given on the command line for a key of the file (`--set solver.epsilon=1e-6`): the

@@ -15,5 +15,11 @@ void write_pending_csv(std::ostream& out, const std::vector<std::string>& names,
 // The pending boxes of each instance of a batch.
 void write_batch_pending_csv(std::ostream& out, const std::vector<std::string>& names,
                              const std::vector<std::vector<interval::Box>>& boxes);
+// With slack cables (search.slack_cables): the boxes of each search, four per instance (all
+// taut, then cable 1, 2, 3 slack), with a column `taut` (123, 23, 13, 12) after `instance` (a
+// batch's) and the names of the all-taut search: in a box of a search with cable j slack the
+// column of tau_j holds its slack variable s_j = rho_j^2 - |b_j - a_j|^2 (m^2) instead.
+void write_sub_problem_pending_csv(std::ostream& out, const std::vector<std::string>& names,
+                                   const std::vector<std::vector<interval::Box>>& boxes, bool batch);
 
 }  // namespace cdpr::io

@@ -16,8 +16,8 @@
 
 namespace cdpr::io {
 
-// The problem of each instance of a config (one, or a batch's); DgpProblem's
-// std::invalid_argument becomes a located ConfigError.
+// The problems of a config (Config::sub_problem: one per instance, or four with slack cables);
+// DgpProblem's std::invalid_argument becomes a located ConfigError.
 std::vector<model::DgpProblem> make_problems(const Config& config);
 
 // Polled during the report phase of a complete search: the instance being lifted, its lift's

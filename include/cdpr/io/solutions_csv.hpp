@@ -4,7 +4,10 @@
 // Columns: id, the 12 coordinates, status, width, residual, then lo and hi of each coordinate,
 // then stability, eig1..eig3 (reduced Hessian, N/m), roll, pitch, yaw (degrees, about the base
 // frame's axes), gx, gy, gz (G in the input frame, m) and boundary (the requested bounds the
-// enclosure straddles, ';'-separated, e.g. "tau3>=0;x3>=4"; empty when inside). New columns are
+// enclosure straddles, ';'-separated, e.g. "tau3>=0;x3>=4"; empty when inside), taut (the taut
+// cables: 123, or 23, 13, 12 with search.slack_cables), slack1..slack3 (rho_j - |b_j - A_j| (m)
+// of the slack cable, 0 for taut ones) and eig4 (the fourth eigenvalue with a slack cable, nan
+// otherwise). New columns are
 // appended, never inserted; kSolutionsCsvSchema counts the changes (summary.json "csv_schema").
 // A batch run's file has four more columns first: instance (from 0), rho1, rho2, rho3 (its cable
 // lengths); ids then count from 1 within each instance.
@@ -17,8 +20,8 @@
 
 namespace cdpr::io {
 
-// 2: the boundary column.
-inline constexpr int kSolutionsCsvSchema = 2;
+// 2: the boundary column; 3: taut, slack1..slack3, eig4.
+inline constexpr int kSolutionsCsvSchema = 3;
 
 // Lexicographic order of the points (ties: certified first, then narrower).
 void sort_by_point(std::vector<model::ReportedSolution>& solutions);

@@ -30,6 +30,8 @@ struct InstanceSummary {
     std::size_t verified = 0;                // certified ones re-proved on the user's numbers
     std::uint64_t boxes = 0;
     std::size_t pending_boxes = 0;
+    // Solutions per taut set: all three, then cable 1, 2, 3 slack (search.slack_cables).
+    std::array<std::size_t, 4> by_taut{};
 };
 
 struct RunSummary {
@@ -37,6 +39,8 @@ struct RunSummary {
     std::size_t certified = 0, uncertain = 0;
     std::size_t boundary = 0;                // solutions whose enclosure straddles a requested bound
     std::size_t verified = 0;                // certified solutions re-proved on the user's numbers
+    bool slack_cables = false;               // search.slack_cables: counts.taut is written
+    std::array<std::size_t, 4> by_taut{};    // solutions per taut set: 123, 23, 13, 12
     solve::SearchStats stats;
     double total_s = 0.0, solve_s = 0.0;
     std::vector<std::string> names;          // of the unknowns, in box order
@@ -58,8 +62,12 @@ struct RunSummary {
     std::vector<InstanceSummary> instances;  // batch runs only
 };
 
-// instances.csv: instance, rho1, rho2, rho3, status, solutions, certified, uncertain, boxes, pending_boxes.
-void write_instances_csv(std::ostream& out, const std::vector<InstanceSummary>& instances);
+// The taut sets in the order of by_taut: all three taut, then cable 1, 2, 3 slack.
+inline constexpr std::array<const char*, 4> kTautSets = {"123", "23", "13", "12"};
+
+// instances.csv: instance, rho1, rho2, rho3, status, solutions, certified, uncertain, boxes,
+// pending_boxes; with slack cables also taut123, taut23, taut13, taut12 (solutions per taut set).
+void write_instances_csv(std::ostream& out, const std::vector<InstanceSummary>& instances, bool slack_cables = false);
 
 // `provenance` is the object to store under "provenance" (see provenance.hpp).
 nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::ordered_json& provenance);

@@ -35,6 +35,10 @@ struct ProblemSpec {
     std::vector<std::string> hc4_equations, shaving_equations;
     bool redundant_equations = false;  // add the formulation's redundant equations (HC4 only)
     PoseFilter pose_filter = PoseFilter::Equilibrium;  // R2, R3: the box filter (pose_filter.hpp)
+    // The two-taut sub-problem of the full problem with this cable (0..2) slack, -1: all three
+    // taut (the paper's problem). A sub-problem is always solved with R1 (formulation_r1.hpp:
+    // its tension slot holds the slack variable), whatever `formulation` says.
+    int slack_cable = -1;
 };
 
 // A solution in the input frame.
@@ -55,7 +59,12 @@ struct ReportedSolution {
     // Stability at the polished point and the eigenvalues of the reduced Hessian, ascending (N/m;
     // see stability.hpp for the scaling and the tolerance).
     Stability stability = Stability::Undecided;
-    std::array<double, 3> eigenvalues{};
+    // All three taut: three eigenvalues (the fourth NaN); one cable slack: four.
+    std::array<double, 4> eigenvalues{};
+    // The slack cable (0..2) of a two-taut solution, -1 when all are taut; its tension is 0 and
+    // slack_margin = rho_j - |b_j - A_j| >= 0 (m) at the point.
+    int slack_cable = -1;
+    double slack_margin = 0.0;
     // The platform's orientation, R with b_i = b_1 + R (B_i' - B_1') in the input frame, as
     // roll, pitch, yaw about the base frame's axes in degrees (platform_pose.hpp), and the
     // position of G in the input frame (m).
@@ -72,6 +81,8 @@ public:
     const solve::System& system() const { return system_; }
     const CanonicalRobot& canonical() const { return robot_; }
     const CanonicalFrame& frame() const { return frame_; }
+    // The slack cable of a two-taut sub-problem (ProblemSpec::slack_cable), -1 when all are taut.
+    int slack_cable() const { return spec_.slack_cable; }
     // The cap on every tension (N): search.tension_max, +inf when none was set.
     double tension_max() const { return tension_max_; }
     bool tension_capped() const { return std::isfinite(tension_max_); }

@@ -13,14 +13,24 @@ namespace cdpr::model {
 // Builds the 12 equations in the order (5a-c), (6a-c), (10a-f) into a System over `domain`;
 // with `redundant`, three more (moments about the axes b2b3, b1b3, b1b2, each isolating one
 // tension) that HC4 uses and Newton does not.
-solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain, bool redundant = false);
+//
+// `slack` (0, 1, 2; -1: none) builds the two-taut sub-problem of the full problem
+// (search.slack_cables): that cable is slack (tension 0, |b_j - a_j| <= rho_j), the other two
+// taut. Its tension slot y[9 + slack] holds the slack variable s_j = rho_j^2 - |b_j - a_j|^2 (m^2,
+// named slack<j>_sq) instead: the inequality becomes the equation (6_j) + s_j = 0 over
+// s_j in [0, rho_j^2], which HC4 narrows and Krawczyk certifies like the others, so the system
+// stays square (12 x 12) and every driver, filter and writer keeps its 12 unknowns. The
+// equilibrium rows hold the two taut cables only; no redundant equations.
+solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain, bool redundant = false,
+                       int slack = -1);
 
 // The names of the equations of build_r1, in tape order: 5a 5b 5c 6a 6b 6c 10a .. 10f, then, with
 // `redundant`, axis23 axis13 axis12 (the moment about the axis through B2 B3, B1 B3, B1 B2).
 std::vector<std::string> r1_equation_names(bool redundant);
 
-// The 12 R1 residuals at a canonical-frame point (x1..z3, tau1..tau3), in double.
-std::array<double, 12> r1_residuals(const CanonicalRobot& robot, const double* y);
+// The 12 R1 residuals at a canonical-frame point (x1..z3, tau1..tau3; the slack cable's s_j in
+// its slot), in double.
+std::array<double, 12> r1_residuals(const CanonicalRobot& robot, const double* y, int slack = -1);
 // The three redundant moment equations at a point (zero at every equilibrium).
 std::array<double, 3> r1_screw_residuals(const CanonicalRobot& robot, const double* y);
 

@@ -23,7 +23,9 @@ class InputFrameCheck {
 public:
     // Throws std::invalid_argument when Eq. (8) cannot be solved with a proof (platform points
     // that are collinear to within rounding).
-    explicit InputFrameCheck(const Instance& instance);
+    // `slack` (0..2, -1: none): the two-taut sub-problem with that cable slack, as build_r1 writes
+    // it (its tension slot holds s_j = rho_j^2 - |b_j - A_j|^2, its tension is 0).
+    explicit InputFrameCheck(const Instance& instance, int slack = -1);
 
     // A box in the input frame (12 unknowns) proved to hold exactly one root of the user's
     // equations, found from `enclosure` (the solution mapped from the canonical frame), tightened

@@ -26,8 +26,13 @@
 //   tol = 1e-9 * max(|H|_F, Q / ell)    (N/m; |H|_F the Frobenius norm of the 6x6 Hessian)
 // and undecided as well when some tension is not strictly positive or the constraint Jacobian
 // has rank < 3 (then the test does not apply).
+//
+// With a slack cable (the two-taut sub-problem, formulation_r1.hpp) only the two taut cables
+// constrain the pose: the kernel has four dimensions (four free motions) and four eigenvalues;
+// the slack cable must be strictly slack (|b_j - a_j| < rho_j), else undecided.
 #include <array>
 #include <Eigen/Core>
+#include <limits>
 
 #include "cdpr/model/canonical_robot.hpp"
 
@@ -38,21 +43,23 @@ const char* to_string(Stability s);
 
 struct StabilityAnalysis {
     Stability status = Stability::Undecided;
-    std::array<double, 3> eigenvalues{};   // of the reduced Hessian, ascending (N/m)
+    int free_motions = 3;                  // 6 minus the taut cables
+    // Of the reduced Hessian, ascending (N/m); the first free_motions are set, the rest NaN.
+    std::array<double, 4> eigenvalues{};
     double tolerance = 0.0;                // tol above (N/m)
     double length_scale = 0.0;             // ell (m)
     Eigen::Matrix<double, 6, 1> gradient;  // dL/dxi at the solution (N); zero at an equilibrium
     Eigen::Matrix<double, 6, 6> hessian;   // d2L/dxi2 (N/m)
-    Eigen::Matrix<double, 3, 6> constraint_jacobian;  // dc_i/dxi (dimensionless)
-    Eigen::Matrix<double, 6, 3> tangent_basis;        // Z: orthonormal kernel of the Jacobian
-    Eigen::Matrix<double, 6, 3> eigenvectors;         // Z times the eigenvectors, columns as eigenvalues
+    Eigen::MatrixXd constraint_jacobian;  // dc_i/dxi of the taut cables (dimensionless), 3 or 2 x 6
+    Eigen::MatrixXd tangent_basis;        // Z: orthonormal kernel of the Jacobian, 6 x free_motions
+    Eigen::MatrixXd eigenvectors;         // Z times the eigenvectors, columns as eigenvalues
 };
 
 // The platform's largest side max |B_i' - B_j'| (m).
 double platform_length_scale(const CanonicalRobot& robot);
 
 // `point`: 12 values x1, y1, z1, x2, ..., z3, tau1, tau2, tau3 in the canonical frame (a polished
-// solution).
-StabilityAnalysis analyse_stability(const CanonicalRobot& robot, const double* point);
+// solution); `slack` (0..2, -1: none) the slack cable, whose slot is ignored.
+StabilityAnalysis analyse_stability(const CanonicalRobot& robot, const double* point, int slack = -1);
 
 }  // namespace cdpr::model
