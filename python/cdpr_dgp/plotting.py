@@ -16,6 +16,7 @@ def plot_poses(result, instance=0, columns=3, title="solutions"):
             "id": int(r["id"]),
             "b": [[float(r[f"{c}{i}"]) for c in "xyz"] for i in (1, 2, 3)],
             "tau": [float(r[f"tau{i}"]) for i in (1, 2, 3)],
+            "taut": str(r["taut"]),
             "stability": str(r["stability"]) or "n/a",
             "eig1": float(r["eig1"]),
             "g": [float(r[n]) for n in ("gx", "gy", "gz")],

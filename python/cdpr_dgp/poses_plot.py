@@ -5,8 +5,9 @@ config's base frame (m); stable poses green, unstable red, undecided orange. Whe
 along +z (as in the paper's examples) the z axis is drawn downwards.
 
 A robot is a dict with base, platform, center_of_mass, load (the config's robot section); a
-solution a dict with id, b (three points), tau (three tensions), stability, eig1 (or None) and g
-(G's position, or None: fitted from b).
+solution a dict with id, b (three points), tau (three tensions), stability, eig1 (or None), g
+(G's position, or None: fitted from b) and taut (the taut cables, "123" when left out): a slack
+cable is drawn dashed and grey.
 """
 import math
 
@@ -54,7 +55,10 @@ def draw(ax, robot, s, limits, arrow, small):
     ax.add_collection3d(Poly3DCollection([B], facecolors=colour, edgecolors="black", alpha=0.45, linewidths=1.2))
     tmax = max(s["tau"]) or 1.0
     for i in range(3):
-        ax.plot(*zip(A[i], B[i]), color="tab:blue", linewidth=0.8 + 2.2 * s["tau"][i] / tmax)
+        if str(i + 1) not in s.get("taut", "123"):
+            ax.plot(*zip(A[i], B[i]), color="gray", linestyle="--", linewidth=1.0)
+        else:
+            ax.plot(*zip(A[i], B[i]), color="tab:blue", linewidth=0.8 + 2.2 * s["tau"][i] / tmax)
         if not small:
             ax.text(*A[i], f" A{i + 1}", fontsize=8, color="dimgray")
             ax.text(*B[i], f" B{i + 1}", fontsize=8)
@@ -75,7 +79,8 @@ def draw(ax, robot, s, limits, arrow, small):
     ax.set_zlabel("z (m)", fontsize=7 if small else 9)
     ax.tick_params(labelsize=6 if small else 8)
     eig = f", eig1 = {s['eig1']:.3g} N/m" if s["eig1"] is not None else ""
-    ax.set_title(f"solution {s['id']}: {s['stability'].upper() if s['stability'] == 'stable' else s['stability']}{eig}",
+    taut = f", taut {s['taut']}" if s.get("taut", "123") != "123" else ""
+    ax.set_title(f"solution {s['id']}: {s['stability'].upper() if s['stability'] == 'stable' else s['stability']}{eig}{taut}",
                  color=colour, fontsize=9 if small else 11, fontweight="bold" if s["stability"] == "stable" else "normal")
 
 

@@ -146,19 +146,11 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
             throw std::invalid_argument(std::string("search.domain.") + kUnknownNames[i] +
                                         ": the bounds leave nothing to search (lower > upper, or outside the reach of the cable)");
     r1_ = build_r1(robot_, canonical, false, slack);
-    std::array<double, 3> cap{canonical[9].hi(), canonical[10].hi(), canonical[11].hi()};
+    const std::array<double, 3> cap{canonical[9].hi(), canonical[10].hi(), canonical[11].hi()};
     if (slack >= 0) {
-        // The tensions of the two taut cables, with the slack one's held at 0 (its slot lent to
-        // the sweep, then given back its slack variable). The filters for unbounded tensions
-        // are R1's with three taut cables: not used here.
-        cap[slack] = std::numeric_limits<double>::infinity();
-        r1_.box_filter = [robot = robot_, cap, slack](Box& b) {
-            const Interval s = b[9 + slack];
-            b[9 + slack] = Interval(0.0);
-            const solve::FilterResult f = contract_tensions(robot, b, cap);
-            b[9 + slack] = s;
-            return f;
-        };
+        // The two taut tensions (tension_filter.hpp). The filters for unbounded tensions are
+        // R1's with three taut cables: not used here.
+        r1_.box_filter = [robot = robot_, cap, slack](Box& b) { return contract_two_tensions(robot, b, cap, slack); };
     }
     Box pose_domain(9);
     for (int i = 0; i < 9; ++i) pose_domain[i] = canonical[i];

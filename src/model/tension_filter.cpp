@@ -16,15 +16,15 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// A bound r with |t_i| <= r for every solution t of the interval system M t = rhs (n rows, 3
-// unknowns), preconditioned by C (3 x n): t = C rhs + (I - C M) t, so ||t|| <= ||C rhs|| / (1 - beta)
+// A bound r with |t_i| <= r for every solution t of the interval system M t = rhs (n rows, m
+// unknowns), preconditioned by C (m x n): t = C rhs + (I - C M) t, so ||t|| <= ||C rhs|| / (1 - beta)
 // with beta >= ||I - C M|| (infinity norm) when beta < 1; +inf otherwise. Bounds rounded upward.
-template <int n>
-double tension_bound(const Eigen::Matrix<double, 3, n>& C, const Interval (&M)[n][3], const Interval (&rhs)[n]) {
+template <int n, int m = 3>
+double tension_bound(const Eigen::Matrix<double, m, n>& C, const Interval (&M)[n][m], const Interval (&rhs)[n]) {
     double beta = 0.0, cb = 0.0;
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; i < m; ++i) {
         Interval row(0.0), c(0.0);
-        for (int j = 0; j < 3; ++j) {
+        for (int j = 0; j < m; ++j) {
             Interval cm(i == j ? 1.0 : 0.0);
             for (int k = 0; k < n; ++k) cm -= C(i, k) * M[k][j];
             row += Interval(cm.mag());
@@ -37,35 +37,42 @@ double tension_bound(const Eigen::Matrix<double, 3, n>& C, const Interval (&M)[n
     return (Interval(cb) / (Interval(1.0) - Interval(beta))).hi();
 }
 
-// The bound from all six equilibrium rows (10a)-(10f).
-double tension_bound_six_rows(const CanonicalRobot& r, const interval::Box& box) {
+// The bound from all six equilibrium rows (10a)-(10f), for the tensions of the cables `cols`
+// (all three, or the two taut ones of a two-taut sub-problem).
+template <int m>
+double six_row_bound(const CanonicalRobot& r, const interval::Box& box, const int (&cols)[m]) {
     Interval y[9];
     for (int i = 0; i < 9; ++i) y[i] = box[i];
     const auto lift = [](const auto& v) { return Interval(v); };
     const auto gb1 = detail::center_of_mass_xy_from_b1<Interval>(r, y, lift);
     const Interval Q(r.load);
-    Interval W[6][3], w[6];
-    for (int i = 0; i < 3; ++i) {
+    Interval W[6][m], w[6];
+    for (int c = 0; c < m; ++c) {
+        const int i = cols[c];
         const Vec3& a = r.a[i];
         for (int k = 0; k < 3; ++k) {
-            W[k][i] = y[3 * i + k] - Interval(a(k));
+            W[k][c] = y[3 * i + k] - Interval(a(k));
             const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;  // (a_i x b_i)_k
-            W[3 + k][i] = Interval(a(k1)) * y[3 * i + k2] - Interval(a(k2)) * y[3 * i + k1];
+            W[3 + k][c] = Interval(a(k1)) * y[3 * i + k2] - Interval(a(k2)) * y[3 * i + k1];
         }
     }
     w[0] = w[1] = w[5] = Interval(0.0);
     w[2] = Q;
     w[3] = Q * (y[1] + gb1[1]);
     w[4] = -(Q * (y[0] + gb1[0]));
-    Eigen::Matrix<double, 6, 3> mid;
+    Eigen::Matrix<double, 6, m> mid;
     for (int k = 0; k < 6; ++k)
-        for (int i = 0; i < 3; ++i) mid(k, i) = W[k][i].mid();
+        for (int c = 0; c < m; ++c) mid(k, c) = W[k][c].mid();
     if (!mid.allFinite()) return kInf;
-    const Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix<double, 6, 3>> cod(mid);
-    if (cod.rank() < 3) return kInf;
-    const Eigen::Matrix<double, 3, 6> C = cod.pseudoInverse();
+    const Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix<double, 6, m>> cod(mid);
+    if (cod.rank() < m) return kInf;
+    const Eigen::Matrix<double, m, 6> C = cod.pseudoInverse();
     if (!C.allFinite()) return kInf;
-    return tension_bound<6>(C, W, w);
+    return tension_bound<6, m>(C, W, w);
+}
+
+double tension_bound_six_rows(const CanonicalRobot& r, const interval::Box& box) {
+    return six_row_bound<3>(r, box, {0, 1, 2});
 }
 
 double force_bound(const CanonicalRobot& r, const Eigen::Matrix3d& C, const Interval (&A)[3][3]) {
@@ -145,6 +152,76 @@ solve::FilterResult contract_tensions(const CanonicalRobot& r, interval::Box& bo
     for (int i = 0; i < 3; ++i)
         if (box[9 + i].lo() > cap[i]) return solve::FilterResult::EmptyBeyondCap;
     return solve::FilterResult::Empty;
+}
+
+solve::FilterResult contract_two_tensions(const CanonicalRobot& r, interval::Box& box, const std::array<double, 3>& cap,
+                                          int slack) {
+    const int taut[2] = {slack == 0 ? 1 : 0, slack == 2 ? 1 : 2};
+    Interval t[2], A[3][2];
+    Eigen::Matrix<double, 3, 2> mid;
+    for (int c = 0; c < 2; ++c) {
+        const int i = taut[c];
+        t[c] = box[9 + i] * r.exact.inv_rho[i];
+        for (int k = 0; k < 3; ++k) {
+            A[k][c] = box[3 * i + k] - Interval(r.a[i](k));
+            mid(k, c) = A[k][c].mid();
+        }
+    }
+    bool regular = mid.allFinite();
+    Eigen::Matrix<double, 2, 3> C;
+    if (regular) {
+        const Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix<double, 3, 2>> cod(mid);
+        regular = cod.rank() == 2;
+        if (regular) C = cod.pseudoInverse();
+        regular = regular && C.allFinite();
+    }
+    const Interval rhs[3] = {Interval(0.0), Interval(0.0), Interval(r.load)};
+    if (!(std::isfinite(t[0].hi()) && std::isfinite(t[1].hi()))) {
+        // From the force rows; where they do not bound (the cables parallel or opposed over the
+        // box), from all six: the moments of two opposed cables are a couple.
+        double bound = regular ? tension_bound<3, 2>(C, A, rhs) : kInf;
+        if (!std::isfinite(bound)) bound = six_row_bound<2>(r, box, taut);
+        for (int c = 0; c < 2; ++c) t[c] = interval::intersect(t[c], Interval(-bound, bound));
+        for (int c = 0; c < 2; ++c)
+            if (t[c].is_empty()) return solve::FilterResult::Empty;
+    }
+    if (!regular) {  // nothing more to narrow
+        for (int c = 0; c < 2; ++c) box[9 + taut[c]] = interval::intersect(box[9 + taut[c]], t[c] * Interval(r.rho[taut[c]]));
+        return solve::FilterResult::Kept;
+    }
+    // Gauss-Seidel on the preconditioned system: every solution has t = C rhs + (I - C A) t.
+    Interval CA[2][2], Cb[2];
+    for (int c = 0; c < 2; ++c) {
+        Cb[c] = C(c, 2) * Interval(r.load);
+        for (int d = 0; d < 2; ++d) {
+            Interval v(0.0);
+            for (int k = 0; k < 3; ++k) v += C(c, k) * A[k][d];
+            CA[c][d] = v;
+        }
+    }
+    for (int c = 0; c < 2; ++c) {
+        const Interval s = Cb[c] - CA[c][1 - c] * t[1 - c];
+        t[c] = interval::intersect_quotient(t[c], s, CA[c][c]);
+        if (t[c].is_empty()) break;
+    }
+    bool beyond_cap = false;
+    for (int c = 0; c < 2; ++c) {
+        const int i = taut[c];
+        const Interval tau = t[c].is_empty() ? t[c] : interval::intersect(box[9 + i], t[c] * Interval(r.rho[i]));
+        if (tau.is_empty()) {
+            // Only because of the cap? The sweep without it, on the same pose.
+            if (std::isfinite(cap[i])) {
+                interval::Box uncapped = box;
+                uncapped[9 + taut[0]] = uncapped[9 + taut[1]] = Interval(0.0, kInf);
+                std::array<double, 3> none{kInf, kInf, kInf};
+                beyond_cap = contract_two_tensions(r, uncapped, none, slack) == solve::FilterResult::Kept &&
+                             (uncapped[9 + taut[0]].lo() > cap[taut[0]] || uncapped[9 + taut[1]].lo() > cap[taut[1]]);
+            }
+            return beyond_cap ? solve::FilterResult::EmptyBeyondCap : solve::FilterResult::Empty;
+        }
+        box[9 + i] = tau;
+    }
+    return solve::FilterResult::Kept;
 }
 
 solve::FilterResult enclose_tensions(const CanonicalRobot& r, const interval::Box& pose, std::array<Interval, 3>& tensions) {

@@ -8,10 +8,12 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
+#include <cmath>
 #include <random>
 
 #include "cdpr/model/dgp_problem.hpp"
 #include "cdpr/model/formulation_r1.hpp"
+#include "cdpr/model/tension_filter.hpp"
 #include "cdpr/solve/serial_driver.hpp"
 
 using namespace cdpr;
@@ -244,4 +246,44 @@ TEST_CASE("the slack variable's formulation is R1's where the slack cable is tau
         CHECK(std::fabs(f_all[k]) < 1e-9);
         CHECK(f_two[k] == Approx(f_all[k]).margin(1e-12));
     }
+}
+
+TEST_CASE("the two-taut tension filter keeps every known equilibrium's tensions", "[model][slack]") {
+    // Boxes around known two-taut equilibria, from tiny to wide, tensions unbounded or capped:
+    // the filter may narrow the tensions but must keep the true ones (canonical units).
+    std::mt19937_64 rng(99);
+    int cases = 0, bounded = 0;
+    for (int attempts = 0; cases < 30; ++attempts) {
+        REQUIRE(attempts < 20000);
+        const int slack = cases % 3;
+        const auto known = random_two_taut(rng, slack);
+        if (!known) continue;
+        ++cases;
+        const model::DgpProblem p(known->spec);
+        const double Q = p.canonical().load_newtons;
+        std::array<double, 12> y{};
+        for (int i = 0; i < 3; ++i) {
+            const Vec3 v = p.frame().to_canonical(Vec3(known->pose[3 * i], known->pose[3 * i + 1], known->pose[3 * i + 2]));
+            for (int k = 0; k < 3; ++k) y[3 * i + k] = v(k);
+            y[9 + i] = known->pose[9 + i] / Q;
+        }
+        for (const double half : {1e-7, 1e-4, 1e-2, 0.3, 1.0}) {
+            for (const bool capped : {false, true}) {
+                interval::Box b(12);
+                for (int i = 0; i < 9; ++i) b[i] = {y[i] - half, y[i] + half};
+                for (int i = 0; i < 3; ++i)
+                    b[9 + i] = capped ? interval::Interval(0.0, 2.0 * y[9 + i] + 1.0) : interval::Interval(0.0, INFINITY);
+                b[9 + slack] = interval::Interval(0.0, 1.0);  // the slack variable's slot: left alone
+                const std::array<double, 3> cap{b[9].hi(), b[10].hi(), b[11].hi()};
+                const auto f = model::contract_two_tensions(p.canonical(), b, cap, slack);
+                INFO("case " << cases << ", slack cable " << slack + 1 << ", half-width " << half << ", capped " << capped);
+                REQUIRE(f == solve::FilterResult::Kept);
+                for (int i = 0; i < 3; ++i)
+                    if (i != slack) CHECK(b[9 + i].contains(y[9 + i]));
+                CHECK((b[9 + slack].lo() == 0.0 && b[9 + slack].hi() == 1.0));
+                if (!capped && half <= 1e-4) bounded += std::isfinite(b[9 + (slack + 1) % 3].hi());
+            }
+        }
+    }
+    CHECK(bounded >= 55);  // tiny boxes: the unbounded tensions get a finite bound
 }

@@ -131,6 +131,65 @@ def test_two_taut_equilibria_include_those_of_a_multistart_newton():
             assert (d.max(axis=1) < 1e-6).any(), (taut, root)
 
 
+def lowest_potential_change(robot, b, taut, rng, directions=150, eps=1e-3):
+    """min over small rigid motions that keep the taut cables' lengths of (U(x) - U(0)) / |x|^2,
+    U = -load . G: negative when some motion lowers the load's potential (unstable), positive at a
+    strict local minimum. Written apart from the solver (numpy; Newton projection onto the
+    lengths)."""
+    A, P, G = (np.array(robot[k], float) for k in ("base", "platform", "center_of_mass"))
+    load, rho = np.array(robot["load"], float), np.array(robot["lengths"], float)
+    cp, cb = P.mean(0), b.mean(0)
+    u, _, vt = np.linalg.svd((P - cp).T @ (b - cb))
+    R0 = vt.T @ np.diag([1, 1, np.sign(np.linalg.det(vt.T @ u.T))]) @ u.T
+
+    def rotation(w):
+        t = np.linalg.norm(w)
+        if t == 0:
+            return np.eye(3)
+        k = w / t
+        K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+        return np.eye(3) + np.sin(t) * K + (1 - np.cos(t)) * K @ K
+
+    def moved(x):
+        R = rotation(x[3:]) @ R0
+        return [b[0] + x[:3] + R @ (p - P[0]) for p in P], b[0] + x[:3] + R @ (G - P[0])
+
+    def lengths(x):
+        pts, _ = moved(x)
+        return np.array([np.linalg.norm(pts[i] - A[i]) - rho[i] for i in taut])
+
+    def potential(x):
+        return -load @ moved(x)[1]
+
+    worst = np.inf
+    for _ in range(directions):
+        d = rng.normal(size=6)
+        x = eps * d / np.linalg.norm(d)
+        for _ in range(20):
+            c = lengths(x)
+            J = np.array([(lengths(x + 1e-8 * e) - c) / 1e-8 for e in np.eye(6)]).T
+            x = x - np.linalg.pinv(J) @ c
+        worst = min(worst, (potential(x) - potential(np.zeros(6))) / (x @ x))
+    return worst
+
+
+def test_two_taut_stability_agrees_with_the_potential_energy():
+    config = cdpr_dgp.load_config(os.path.join(CONFIGS, "example2.yaml"))
+    r = cdpr_dgp.solve(config, slack_cables=True)
+    robot = dict(config.data["robot"], lengths=config.lengths)
+    rng = np.random.default_rng(3)
+    checked = 0
+    for s in r.solutions:
+        if s["stability"] == "undecided":
+            continue
+        b = np.array([[s[f"{c}{i}"] for c in "xyz"] for i in (1, 2, 3)])
+        taut = [int(c) - 1 for c in s["taut"]]
+        change = lowest_potential_change(robot, b, taut, rng)
+        assert (change > 0) == (s["stability"] == "stable"), (s["id"], s["taut"], s["stability"], change)
+        checked += 1
+    assert checked >= 12  # the five taut ones and most two-taut ones
+
+
 def test_threads_give_the_serial_answer():
     serial = cdpr_dgp.solve_batch(ROBOT1, LENGTHS, workers=1, tension_max=2.0)
     threaded = cdpr_dgp.solve_batch(ROBOT1, LENGTHS, workers=3, tension_max=2.0)

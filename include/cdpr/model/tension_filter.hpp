@@ -31,6 +31,14 @@ double equilibrium_tension_bound(const CanonicalRobot& robot, const interval::Bo
 // some tension would be above its cap for every pose of the box.
 solve::FilterResult contract_tensions(const CanonicalRobot& robot, interval::Box& box, const std::array<double, 3>& cap);
 
+// The two-taut sub-problem with cable `slack` slack (R1 layout; its slot holds the slack
+// variable and is left alone): the two taut tensions from the force rows, preconditioned by the
+// pseudo-inverse of the 3 x 2 midpoint matrix (the slack cable plays no part: its direction over
+// a box inside its ball may be anything), bounded first when unbounded as above, then one
+// Gauss-Seidel sweep. Kept with nothing narrowed where the two cables are parallel over the box.
+solve::FilterResult contract_two_tensions(const CanonicalRobot& robot, interval::Box& box, const std::array<double, 3>& cap,
+                                          int slack);
+
 // Pose layout (R2, R3: x1..z3 at 0..8, no tension unknowns): narrows `tensions` (in: the
 // range searched) to those some pose of the box can balance, by the same sweep. Where mid(A) is
 // singular nothing is narrowed and the box is kept.
