@@ -148,9 +148,14 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
     r1_ = build_r1(robot_, canonical, false, slack);
     const std::array<double, 3> cap{canonical[9].hi(), canonical[10].hi(), canonical[11].hi()};
     if (slack >= 0) {
-        // The two taut tensions (tension_filter.hpp). The filters for unbounded tensions are
-        // R1's with three taut cables: not used here.
-        r1_.box_filter = [robot = robot_, cap, slack](Box& b) { return contract_two_tensions(robot, b, cap, slack); };
+        // The two taut tensions (tension_filter.hpp); where they stay unbounded, the directions
+        // of the two (tension_direction_filter.hpp, the slack one's 0). R3's minors hold for
+        // three taut cables only: not used here.
+        r1_.box_filter = [robot = robot_, cap, slack, directions = TensionDirectionFilter(robot_)](Box& b) {
+            const solve::FilterResult f = contract_two_tensions(robot, b, cap, slack);
+            if (f != solve::FilterResult::Kept || b.bounded()) return f;
+            return directions.contract(b, slack) ? f : solve::FilterResult::Empty;
+        };
     }
     Box pose_domain(9);
     for (int i = 0; i < 9; ++i) pose_domain[i] = canonical[i];

@@ -57,12 +57,12 @@ struct TensionDirectionFilter::Tape {
 
 TensionDirectionFilter::TensionDirectionFilter(const CanonicalRobot& robot) : tape_(std::make_shared<const Tape>(robot)) {}
 
-bool TensionDirectionFilter::contract(Box& box) const {
+bool TensionDirectionFilter::contract(Box& box, int slack) const {
     thread_local expr::Workspace w;  // one per thread: the filter is const and may be shared
     if (w.v.size() != static_cast<std::size_t>(tape_->tape.num_nodes())) tape_->tape.prepare(w);
     Box y(kVars);
     for (int i = 0; i < 9; ++i) y[i] = box[i];
-    for (int i = 9; i < 12; ++i) y[i] = Interval(0.0, 1.0);
+    for (int i = 9; i < 12; ++i) y[i] = Interval(0.0, i == 9 + slack ? 0.0 : 1.0);
     y[12] = Interval(0.0, std::numeric_limits<double>::infinity());
     int rounds = 0;
     if (!tape_->hc4.contract(y, w, rounds)) return false;

@@ -13,6 +13,7 @@
 
 #include "cdpr/model/dgp_problem.hpp"
 #include "cdpr/model/formulation_r1.hpp"
+#include "cdpr/model/tension_direction_filter.hpp"
 #include "cdpr/model/tension_filter.hpp"
 #include "cdpr/solve/serial_driver.hpp"
 
@@ -248,7 +249,7 @@ TEST_CASE("the slack variable's formulation is R1's where the slack cable is tau
     }
 }
 
-TEST_CASE("the two-taut tension filter keeps every known equilibrium's tensions", "[model][slack]") {
+TEST_CASE("the two-taut tension and direction filters keep every known equilibrium", "[model][slack]") {
     // Boxes around known two-taut equilibria, from tiny to wide, tensions unbounded or capped:
     // the filter may narrow the tensions but must keep the true ones (canonical units).
     std::mt19937_64 rng(99);
@@ -281,6 +282,15 @@ TEST_CASE("the two-taut tension filter keeps every known equilibrium's tensions"
                 for (int i = 0; i < 3; ++i)
                     if (i != slack) CHECK(b[9 + i].contains(y[9 + i]));
                 CHECK((b[9 + slack].lo() == 0.0 && b[9 + slack].hi() == 1.0));
+                // The directions filter with the slack cable's direction at 0 keeps the pose. (Up to
+                // the frame change's rounding: y is the input's pose moved into the canonical
+                // frame, the canonical problem a rounded copy; with cables 1 and 2 taut the pose
+                // lies in the plane y = 0 of the canonical frame, which y misses by 4e-16.)
+                REQUIRE(model::TensionDirectionFilter(p.canonical()).contract(b, slack));
+                for (int i = 0; i < 9; ++i) {
+                    const double tol = 1e-12 * (1 + std::fabs(y[i]));
+                    CHECK(!interval::intersect(b[i], interval::Interval(y[i] - tol, y[i] + tol)).is_empty());
+                }
                 if (!capped && half <= 1e-4) bounded += std::isfinite(b[9 + (slack + 1) % 3].hi());
             }
         }

@@ -18,8 +18,9 @@ class TensionDirectionFilter {
 public:
     explicit TensionDirectionFilter(const CanonicalRobot& robot);
     // Narrows the pose (the first 9 intervals of `box`, x1..z3); false when no equilibrium with
-    // non-negative tensions has its pose in it. Safe to share between threads.
-    bool contract(interval::Box& box) const;
+    // non-negative tensions has its pose in it. `slack` (0..2, -1: none): that cable's tension
+    // is 0 (a two-taut sub-problem: s_slack = 0). Safe to share between threads.
+    bool contract(interval::Box& box, int slack = -1) const;
 
 private:
     struct Tape;  // the seven equations over x1..z3, s1..s3, mu, and their HC4
