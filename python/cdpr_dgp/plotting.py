@@ -1,8 +1,12 @@
 """plot_poses(result): the drawings of scripts/plot_poses as matplotlib figures."""
+from __future__ import annotations
+
+from typing import Any, List
+
 from . import poses_plot
 
 
-def plot_poses(result, instance=0, columns=3, title="solutions"):
+def plot_poses(result: Any, instance: int = 0, columns: int = 3, title: str = "solutions") -> List[Any]:
     """One matplotlib figure per solution of `result` (a Result), then an overview figure with
     all of them: a list of figures (close them with matplotlib.pyplot.close). For a batch result
     it draws the solutions of `instance`. Needs matplotlib."""

@@ -1,10 +1,13 @@
 """Result: what a solve reports, made of the files the command line writes into its output
 folder (solutions.csv, summary.json, and for batches instances.csv; pending.csv when stopped)."""
+from __future__ import annotations
+
 import csv
 import io
 import json
 import os
 import tempfile
+from typing import Any, Dict, Mapping
 
 import numpy as np
 
@@ -13,7 +16,7 @@ _TEXT_COLUMNS = {"status", "stability", "boundary", "taut"}
 _INT_COLUMNS = {"id", "instance", "solutions", "certified", "uncertain", "boxes", "pending_boxes"}
 
 
-def _table(text):
+def _table(text: str) -> np.ndarray:
     """A CSV file's text as a numpy structured array (one field per column, in file order)."""
     rows = list(csv.reader(io.StringIO(text)))
     header, rows = rows[0], rows[1:]
@@ -51,7 +54,7 @@ class Result:
     files: {name: bytes}, the output folder's files; save(dir) writes them.
     """
 
-    def __init__(self, files):
+    def __init__(self, files: Mapping[str, bytes]) -> None:
         self.files = dict(files)
         self.summary = json.loads(self.files["summary.json"])
         self.solutions = _table(self.files["solutions.csv"].decode("utf-8"))
@@ -62,19 +65,19 @@ class Result:
             self.instances = [{n: t[n][k].item() for n in t.dtype.names} for k in range(len(t))]
 
     @property
-    def status(self):
+    def status(self) -> str:
         return self.summary["status"]
 
     @property
-    def complete(self):
+    def complete(self) -> bool:
         return self.status == "complete"
 
     @property
-    def counts(self):
+    def counts(self) -> Dict[str, Any]:
         return self.summary["counts"]
 
     @property
-    def stats(self):
+    def stats(self) -> Dict[str, Any]:
         return self.summary["stats"]
 
     def dataframe(self):
@@ -82,7 +85,7 @@ class Result:
         import pandas
         return pandas.DataFrame(self.solutions)
 
-    def save(self, directory):
+    def save(self, directory: "str | os.PathLike[str]") -> str:
         """Writes the output folder's files as `cdpr-dgp solve --out DIRECTORY` would: they
         replace an earlier run's (a folder holding a summary.json, or an empty one; any other
         existing folder is refused with ValueError), other files there are kept, summary.json is

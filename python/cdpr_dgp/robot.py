@@ -1,8 +1,11 @@
 """Robot: the geometry and load of a 3-3 robot, as the config's `robot` section."""
+from __future__ import annotations
+
 import math
+from typing import Any, Dict, List, Sequence
 
 
-def _point(value, what):
+def _point(value: Any, what: str) -> List[float]:
     try:
         p = [float(v) for v in value]
     except (TypeError, ValueError):
@@ -14,7 +17,7 @@ def _point(value, what):
     return p
 
 
-def _points(value, what):
+def _points(value: Any, what: str) -> List[List[float]]:
     try:
         items = list(value)
     except TypeError:
@@ -34,19 +37,20 @@ class Robot:
     non-zero load) when solving, with the command line's messages.
     """
 
-    def __init__(self, base, platform, center_of_mass, load):
+    def __init__(self, base: Sequence[Sequence[float]], platform: Sequence[Sequence[float]],
+                 center_of_mass: Sequence[float], load: Sequence[float]) -> None:
         self.base = _points(base, "base")
         self.platform = _points(platform, "platform")
         self.center_of_mass = _point(center_of_mass, "center_of_mass")
         self.load = _point(load, "load")
 
-    def as_config(self):
+    def as_config(self) -> Dict[str, Any]:
         """The config's robot section (a dict of lists)."""
         return {"base": self.base, "platform": self.platform, "center_of_mass": self.center_of_mass,
                 "load": self.load}
 
     @classmethod
-    def from_config(cls, robot):
+    def from_config(cls, robot: Dict[str, Any]) -> "Robot":
         return cls(robot["base"], robot["platform"], robot["center_of_mass"], robot["load"])
 
     def __repr__(self):

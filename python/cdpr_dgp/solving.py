@@ -1,7 +1,11 @@
 """solve() and solve_batch(): the config they build, and the call into the C++ core."""
+from __future__ import annotations
+
 import json
 import operator
 import os
+
+from typing import Any, Mapping, Optional, Sequence, Union
 
 from . import _core
 from .config import Config
@@ -107,8 +111,10 @@ def _run(data, name, set_by, workers):
         raise
 
 
-def solve(robot, lengths=None, *, formulation=None, epsilon=None, tension_max=None, domain=None,
-          slack_cables=None, max_time=None, options=None):
+def solve(robot: Union[Robot, Config], lengths: Optional[Sequence[float]] = None, *,
+          formulation: Optional[str] = None, epsilon: Optional[float] = None, tension_max: Optional[float] = None,
+          domain: Optional[Mapping[str, Sequence[float]]] = None, slack_cables: Optional[bool] = None,
+          max_time: Optional[float] = None, options: Optional[Mapping[str, Any]] = None) -> Result:
     """Every equilibrium of `robot` (a Robot) with cable lengths `lengths` ([rho1, rho2, rho3], m),
     or of a Config (load_config; `lengths` then replaces its cables). Returns a Result.
 
@@ -132,8 +138,11 @@ def solve(robot, lengths=None, *, formulation=None, epsilon=None, tension_max=No
     return _run(data, name, set_by, 1)
 
 
-def solve_batch(robot, lengths=None, *, workers=None, formulation=None, epsilon=None, tension_max=None, domain=None,
-                slack_cables=None, max_time=None, options=None):
+def solve_batch(robot: Union[Robot, Config], lengths: Optional[Sequence[Sequence[float]]] = None, *,
+                workers: Optional[int] = None, formulation: Optional[str] = None, epsilon: Optional[float] = None,
+                tension_max: Optional[float] = None, domain: Optional[Mapping[str, Sequence[float]]] = None,
+                slack_cables: Optional[bool] = None, max_time: Optional[float] = None,
+                options: Optional[Mapping[str, Any]] = None) -> Result:
     """Every equilibrium for each triple of `lengths` (an N x 3 array, m), on `workers` threads
     (default: os.cpu_count()) with the GIL released, each taking the next instance. Returns one
     Result whose `solutions` table has an instance column (0-based, in the order of `lengths`)

@@ -34,6 +34,34 @@ const char* status_name(solve::StopReason r) {
 
 namespace {
 
+// An equilibrium on the border of two taut sets (a taut cable with tension 0, exactly at its
+// length) is found by both searches, each reporting it with its boundary flag (tau3>=0 by the
+// all-taut one, slack3>=0 by the one with cable 3 slack; or two two-taut searches with a
+// tension 0 each): where two such flagged solutions of different searches have enclosures that
+// meet in every coordinate, it is reported once, as the first found (the all-taut search's
+// first; a certified one before an uncertain one), with both flags. Solutions without a flag
+// are never merged.
+void merge_border_duplicates(std::vector<model::ReportedSolution>& solutions) {
+    std::vector<model::ReportedSolution> kept;
+    for (model::ReportedSolution& s : solutions) {
+        bool merged = false;
+        for (model::ReportedSolution& k : kept) {
+            if (s.boundary.empty() || k.boundary.empty() || s.slack_cable == k.slack_cable) continue;
+            bool meet = true;
+            for (int i = 0; i < model::kUnknowns && meet; ++i)
+                meet = !interval::intersect(s.enclosure[i], k.enclosure[i]).is_empty();
+            if (!meet) continue;
+            std::string flags = k.boundary + ";" + s.boundary;
+            if (s.status == solve::SolutionStatus::Certified && k.status != solve::SolutionStatus::Certified) k = s;
+            k.boundary = std::move(flags);
+            merged = true;
+            break;
+        }
+        if (!merged) kept.push_back(std::move(s));
+    }
+    solutions = std::move(kept);
+}
+
 const char* limit_name(solve::StopReason r) {
     return r == solve::StopReason::MaxTime ? "max_time" : r == solve::StopReason::MaxBoxes ? "max_boxes" : "";
 }
@@ -78,6 +106,11 @@ RunReport report_run(const Config& config, const std::vector<model::DgpProblem>&
             reported.clear();
         }
         // Instance k / per gathers its searches (one, or four with slack cables).
+        std::vector<model::ReportedSolution>& all = out.solutions[k / per];
+        const std::size_t before = all.size();
+        all.insert(all.end(), reported.begin(), reported.end());
+        if (per > 1) merge_border_duplicates(all);
+        reported.assign(all.begin() + static_cast<long>(std::min(before, all.size())), all.end());
         InstanceSummary& i = instances[k / per];
         if (k % per == 0) {
             i.lengths = config.lengths[k / per];
@@ -93,8 +126,6 @@ RunReport report_run(const Config& config, const std::vector<model::DgpProblem>&
         }
         i.boxes += r.stats.boxes;
         i.pending_boxes += r.pending.size();
-        std::vector<model::ReportedSolution>& all = out.solutions[k / per];
-        all.insert(all.end(), reported.begin(), reported.end());
         if (k % per == per - 1) sort_by_point(all);
     }
     for (const InstanceSummary& i : instances) {

@@ -6,6 +6,11 @@ that shares nothing with the solver (scripts/equilibrium_check.py: the taut cabl
 slack cable's inequality, force and moment balance with the taut cables); the counts per taut
 set are in summary.json; mpirun -np 3 gives the serial solutions; a max_boxes limit stops the
 run part-way (pending.csv has a taut column) and --resume finishes it with the same solutions.
+Across the taut/slack transition: the equilibria hanging on cables 1 and 2 do not depend on
+rho3, so a batch over rho3 below 9.5 must have exactly those of the rho3 = 9.5 run whose cable 3
+distance d3 = 9.5 - slack3 is below rho3, at the same poses: the counts change at those d3. At
+rho3 = d3 itself the pose is on the border (tau3 = 0 with cable 3 exactly at its length): found
+by the all-taut search and by the one with cable 3 slack, it is reported once, with both flags.
 
 Usage: e2e_slack_cables.py CDPR_DGP MPIRUN_CDPR SOURCE_DIR
 """
@@ -70,6 +75,47 @@ def main():
             s = json.load(f)
         if s["counts"].get("taut") != by_taut:
             failures.append(f"summary.json counts.taut {s['counts'].get('taut')}, the rows say {by_taut}")
+        d3 = sorted(ROBOT["lengths"][2] - float(r["slack3"]) for r in full if r["taut"] == "12")
+        grid = [x for x in (min(d3) - 0.5 + k * (ROBOT["lengths"][2] - min(d3) + 0.5) / 14 for k in range(15))
+                if all(abs(x - d) > 1e-6 for d in d3)]
+        batch = os.path.join(cwd, "transition.yaml")
+        with open(config, encoding="utf-8") as f:
+            text = f.read().replace("  lengths: [7.5, 10.0, 9.5]", "  batch:\n    lengths: " +
+                                    json.dumps([[7.5, 10.0, x] for x in grid]))
+        with open(batch, "w", encoding="utf-8") as f:
+            f.write(text)
+        with open(os.path.join(cwd, "border.yaml"), "w", encoding="utf-8") as f:
+            f.write(open(config, encoding="utf-8").read().replace("  lengths: [7.5, 10.0, 9.5]",
+                                                                  f"  lengths: [7.5, 10.0, {d3[0]!r}]"))
+        r = run_group([binary, "solve", "border.yaml", "--out", "border", "--quiet", "--slack-cables"], TIMEOUT_S,
+                      env=env, cwd=cwd)
+        ref = min((r for r in full if r["taut"] == "12"), key=lambda r: 9.5 - float(r["slack3"]))
+        if r.returncode != 0:
+            failures.append(f"border: exit {r.returncode}: {r.stderr.strip()!r}")
+        else:
+            rows = read_solutions(os.path.join(cwd, "border", "solutions.csv"))
+            at = [x for x in rows if max(abs(a - b) for a, b in zip(x["_point"][:9], ref["_point"][:9])) < 1e-8]
+            print(f"  border rho3 = {d3[0]!r}: {[(x['taut'], x['boundary']) for x in at]}")
+            if len(at) != 1 or "tau3>=0" not in at[0]["boundary"] or "slack3>=0" not in at[0]["boundary"]:
+                failures.append(f"border rho3 = {d3[0]!r}: the border equilibrium is reported as "
+                                f"{[(x['taut'], x['status'], x['boundary']) for x in at]}, not once with both flags")
+        r = run_group([binary, "solve", batch, "--out", "transition", "--quiet", "--slack-cables"], TIMEOUT_S,
+                      env=env, cwd=cwd)
+        if r.returncode != 0:
+            failures.append(f"transition batch: exit {r.returncode}: {r.stderr.strip()!r}")
+        else:
+            rows = read_solutions(os.path.join(cwd, "transition", "solutions.csv"))
+            reference = [r for r in full if r["taut"] == "12"]
+            counts = []
+            for k, rho3 in enumerate(grid):
+                mine = [r for r in rows if r["instance"] == str(k) and r["taut"] == "12"]
+                want = [ref for ref, d in zip(sorted(reference, key=lambda r: 9.5 - float(r["slack3"])), d3) if d < rho3]
+                counts.append(len(mine))
+                if len(mine) != len(want) or any(min(max(abs(a - b) for a, b in zip(m["_point"][:9], w["_point"][:9]))
+                                                     for m in mine) > 1e-9 for w in want):
+                    failures.append(f"transition: rho3 = {rho3}: {len(mine)} equilibria on cables 1, 2, expected "
+                                    f"{len(want)} (d3 = {d3})")
+            print(f"  transition over rho3 {grid[0]:.3f} .. {grid[-1]:.3f}: taut 12 counts {counts}, d3 = {d3}")
         mpi = solve([launcher, "-np", "3"], "mpi", ["--slack-cables"])
         if mpi is not None:
             failures += [f"mpirun -np 3: {p}" for p in compare_solutions(full, mpi)]
