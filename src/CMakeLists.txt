@@ -13,6 +13,7 @@ add_library(cdpr_core
   model/formulation_r3.cpp
   model/input_frame_check.cpp
   model/lift_to_r1.cpp
+  model/one_taut_families.cpp
   model/platform_pose.cpp
   model/pose_filter.cpp
   model/robot.cpp
@@ -46,6 +47,7 @@ endif()
 target_sources(cdpr_core PRIVATE
   io/config.cpp
   io/output_dir.cpp
+  io/families_csv.cpp
   io/pending_csv.cpp
   io/run_report.cpp
   io/provenance.cpp

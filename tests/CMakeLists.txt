@@ -14,7 +14,7 @@ function(cdpr_unit_tests layer)
   catch_discover_tests(test_${layer} TEST_PREFIX "${layer}: " EXTRA_ARGS --warn NoTests)
 endfunction()
 
-cdpr_unit_tests(interval interval/test_interval.cpp interval/test_projections.cpp interval/test_itf1788.cpp)
+cdpr_unit_tests(interval interval/test_interval.cpp interval/test_projections.cpp interval/test_itf1788.cpp interval/test_angles.cpp)
 cdpr_unit_tests(expr expr/test_tape.cpp expr/test_slope.cpp)
 
 # Benchmarks: plain executables, not CTest tests.
@@ -26,7 +26,7 @@ target_compile_definitions(test_io PRIVATE CDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR
 add_subdirectory(e2e)
 add_subdirectory(install)
 cdpr_unit_tests(solve solve/test_search.cpp solve/test_solution_set.cpp solve/test_krawczyk.cpp)
-cdpr_unit_tests(model model/test_units.cpp model/test_input_frame_check.cpp model/test_r1.cpp model/test_known_equilibrium.cpp model/test_stability.cpp model/test_formulations.cpp model/test_tension_filter.cpp model/test_tension_direction_filter.cpp model/test_two_taut.cpp)
+cdpr_unit_tests(model model/test_units.cpp model/test_input_frame_check.cpp model/test_r1.cpp model/test_known_equilibrium.cpp model/test_stability.cpp model/test_formulations.cpp model/test_tension_filter.cpp model/test_tension_direction_filter.cpp model/test_two_taut.cpp model/test_one_taut_families.cpp)
 cdpr_unit_tests(parallel parallel/test_job_coverage.cpp parallel/test_checkpoint.cpp)
 target_link_libraries(test_parallel PRIVATE Boost::serialization)
 

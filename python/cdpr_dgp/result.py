@@ -12,8 +12,8 @@ from typing import Any, Dict, Mapping
 import numpy as np
 
 # Columns of the CSV files that are text or counts (int64); the rest are float64.
-_TEXT_COLUMNS = {"status", "stability", "boundary", "taut"}
-_INT_COLUMNS = {"id", "instance", "solutions", "certified", "uncertain", "boxes", "pending_boxes"}
+_TEXT_COLUMNS = {"status", "stability", "boundary", "taut", "kind"}
+_INT_COLUMNS = {"id", "instance", "solutions", "certified", "uncertain", "boxes", "pending_boxes", "family", "cable", "full"}
 
 
 def _table(text: str) -> np.ndarray:
@@ -51,6 +51,7 @@ class Result:
     stats: the search's counters (summary.json "stats").
     summary: the whole summary.json as a dict.
     instances: batches: one dict per instance (instances.csv's row, with its status), else None.
+    families: with slack cables, the one-cable families (families.csv, one row per arc), else None.
     files: {name: bytes}, the output folder's files; save(dir) writes them.
     """
 
@@ -59,6 +60,7 @@ class Result:
         self.summary = json.loads(self.files["summary.json"])
         self.solutions = _table(self.files["solutions.csv"].decode("utf-8"))
         self.pending = (_table(self.files["pending.csv"].decode("utf-8")) if "pending.csv" in self.files else None)
+        self.families = (_table(self.files["families.csv"].decode("utf-8")) if "families.csv" in self.files else None)
         self.instances = None
         if "instances.csv" in self.files:
             t = _table(self.files["instances.csv"].decode("utf-8"))

@@ -19,8 +19,9 @@ Usage:
 Commands:
   solve CONFIG.yaml   Solve the problem the config describes. Prints the solutions as a table
                       and writes DIR/solutions.csv and DIR/summary.json (a batch of instances,
-                      cables.batch: also DIR/instances.csv; DIR/pending.csv when a limit or a
-                      signal stopped the search). Each file appears whole; a rerun replaces
+                      cables.batch: also DIR/instances.csv; search.slack_cables: also
+                      DIR/families.csv; DIR/pending.csv when a limit or a signal stopped the
+                      search). Each file appears whole; a rerun replaces
                       these files and keeps any other; one run at a time per folder (DIR.lock).
                       Saves its state to a checkpoint
                       file (DIR.checkpoint, or checkpoint.file) every checkpoint.interval

@@ -283,6 +283,9 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
                                                  : std::string("Tension caps in search.domain: "))
                       << summary.stats.beyond_cap << (summary.stats.beyond_cap == 1 ? " box" : " boxes")
                       << " discarded for needing more.\n";
+        if (config.slack_cables)
+            std::cout << "One-cable families (the platform hanging on one cable, free to turn about it): " << summary.family_arcs
+                      << (summary.family_arcs == 1 ? " arc" : " arcs") << ", in " << (shown_dir / "families.csv").string() << ".\n";
         std::cout << line << '\n';
         if (result.stopped_by == solve::StopReason::MaxTime || result.stopped_by == solve::StopReason::MaxBoxes)
             std::cout << "INCOMPLETE: stopped by solver." << summary.stopped_by

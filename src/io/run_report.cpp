@@ -1,8 +1,10 @@
 #include "cdpr/io/run_report.hpp"
 
+#include <algorithm>
 #include <optional>
 #include <sstream>
 
+#include "cdpr/io/families_csv.hpp"
 #include "cdpr/io/pending_csv.hpp"
 #include "cdpr/io/provenance.hpp"
 #include "cdpr/io/shortest_number.hpp"
@@ -136,6 +138,15 @@ RunReport report_run(const Config& config, const std::vector<model::DgpProblem>&
         for (std::size_t t = 0; t < 4; ++t) summary.by_taut[t] += i.by_taut[t];
     }
     summary.slack_cables = config.slack_cables;
+    if (config.slack_cables) {  // closed form: no search, nothing to stop
+        for (std::size_t k = 0; k < config.lengths.size(); ++k) {
+            out.families.push_back(model::one_taut_families(config.instance(k).instance));
+            std::size_t arcs = 0;
+            for (const model::OneTautFamily& f : out.families.back()) arcs += std::max<std::size_t>(1, f.arcs.size());
+            instances[k].family_arcs = arcs;
+            summary.family_arcs += arcs;
+        }
+    }
     if (config.batch) summary.instances = instances;
     const model::DgpProblem& first = problems[0];
     summary.status = status_name(result.stopped_by);
@@ -172,6 +183,9 @@ std::vector<std::pair<std::string, std::string>> output_files(const Config& conf
         } else {
             add("solutions.csv", [&](std::ostream& o) { write_solutions_csv(o, report.solutions[0]); });
         }
+        std::vector<model::Instance> instances;
+        for (std::size_t k = 0; k < config.lengths.size(); ++k) instances.push_back(config.instance(k).instance);
+        add("families.csv", [&](std::ostream& o) { write_families_csv(o, report.families, instances, config.batch); });
         if (!result.complete())
             add("pending.csv", [&](std::ostream& o) { write_sub_problem_pending_csv(o, names, pending, config.batch); });
     } else if (config.batch) {

@@ -32,7 +32,10 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
                    {"uncertain", run.uncertain},
                    {"boundary", run.boundary},
                    {"verified", run.verified}};
-    if (run.slack_cables) j["counts"]["taut"] = taut_counts(run.by_taut);
+    if (run.slack_cables) {
+        j["counts"]["taut"] = taut_counts(run.by_taut);
+        j["counts"]["family_arcs"] = run.family_arcs;
+    }
     j["stats"] = {{"boxes", run.stats.boxes},
                   {"bisections", run.stats.bisections},
                   {"contractions", run.stats.contractions},
@@ -86,7 +89,10 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
                             {"verified", i.verified},
                             {"boxes", i.boxes},
                             {"pending_boxes", i.pending_boxes}});
-            if (run.slack_cables) list.back()["taut"] = taut_counts(i.by_taut);
+            if (run.slack_cables) {
+                list.back()["taut"] = taut_counts(i.by_taut);
+                list.back()["family_arcs"] = i.family_arcs;
+            }
         }
         j["instances"] = {{"count", run.instances.size()}, {"file", "instances.csv"}, {"list", list}};
     }

@@ -75,6 +75,20 @@ def main():
             s = json.load(f)
         if s["counts"].get("taut") != by_taut:
             failures.append(f"summary.json counts.taut {s['counts'].get('taut')}, the rows say {by_taut}")
+        # The one-cable families: Example 2 has one inverted family per cable (G above b_i, an
+        # arc each); their poses hang on one cable: b_i = A_i + rho_i along the load.
+        with open(os.path.join(cwd, "full", "families.csv"), newline="", encoding="utf-8") as f:
+            families = list(csv.DictReader(f))
+        print(f"  families.csv: {[(r['cable'], r['kind'], r['status']) for r in families]}")
+        if [(r["cable"], r["kind"], r["status"]) for r in families] != [(c, "inverted", "certified") for c in "123"] or \
+                s["counts"].get("family_arcs") != len(families):
+            failures.append(f"families.csv {families}, counts.family_arcs {s['counts'].get('family_arcs')}")
+        for r in families:
+            i = int(r["cable"]) - 1
+            b = [float(r[f"{c}{i + 1}"]) for c in "xyz"]
+            want = [ROBOT["base"][i][k] + ROBOT["lengths"][i] * ROBOT["load"][k] for k in range(3)]
+            if max(abs(x - y) for x, y in zip(b, want)) > 1e-12 or float(r[f"tau{i + 1}"]) != 1.0:
+                failures.append(f"family {r['family']}: b{i + 1} = {b}, not {want}, or tau{i + 1} = {r[f'tau{i + 1}']}")
         d3 = sorted(ROBOT["lengths"][2] - float(r["slack3"]) for r in full if r["taut"] == "12")
         grid = [x for x in (min(d3) - 0.5 + k * (ROBOT["lengths"][2] - min(d3) + 0.5) / 14 for k in range(15))
                 if all(abs(x - d) > 1e-6 for d in d3)]

@@ -111,7 +111,9 @@ def test_slack_cables_as_the_binary():
     mine = cdpr_dgp.solve(cdpr_dgp.load_config(path), slack_cables=True)
     theirs = binary_files(path, "--slack-cables")
     assert mine.files["solutions.csv"] == theirs["solutions.csv"]
+    assert mine.files["families.csv"] == theirs["families.csv"]
     assert set(mine.solutions["taut"]) == {"123", "23", "13", "12"}
+    assert list(mine.families["kind"]) == ["inverted"] * 3 and list(mine.families["cable"]) == [1, 2, 3]
     assert mine.counts["taut"]["123"] == 5
 
 

@@ -12,6 +12,7 @@
 #include "cdpr/io/config.hpp"
 #include "cdpr/io/summary_json.hpp"
 #include "cdpr/model/dgp_problem.hpp"
+#include "cdpr/model/one_taut_families.hpp"
 #include "cdpr/solve/drive_control.hpp"
 
 namespace cdpr::io {
@@ -33,6 +34,8 @@ struct RunReport {
     // pending_boxes. The caller adds the rest (timings, checkpoint, ranks) before writing it.
     RunSummary summary;
     bool report_stopped = false;  // `stop` stopped the report phase (the search was complete)
+    // search.slack_cables: per instance, the one-cable families (model/one_taut_families.hpp).
+    std::vector<std::vector<model::OneTautFamily>> families;
 };
 
 // After a complete search the lift and the report obey `stop` (may be empty: never stops); when
@@ -42,7 +45,7 @@ RunReport report_run(const Config& config, const std::vector<model::DgpProblem>&
                      const ReportStop& stop);
 
 // The output folder's files but summary.json, as (name, content), in writing order:
-// solutions.csv, instances.csv (batches), pending.csv (stopped runs).
+// solutions.csv, instances.csv (batches), families.csv (slack cables), pending.csv (stopped runs).
 std::vector<std::pair<std::string, std::string>> output_files(const Config& config,
                                                               const std::vector<model::DgpProblem>& problems,
                                                               const RunReport& report, const solve::BatchResult& result);

@@ -32,6 +32,7 @@ struct InstanceSummary {
     std::size_t pending_boxes = 0;
     // Solutions per taut set: all three, then cable 1, 2, 3 slack (search.slack_cables).
     std::array<std::size_t, 4> by_taut{};
+    std::size_t family_arcs = 0;             // rows of families.csv (one-cable families)
 };
 
 struct RunSummary {
@@ -41,6 +42,7 @@ struct RunSummary {
     std::size_t verified = 0;                // certified solutions re-proved on the user's numbers
     bool slack_cables = false;               // search.slack_cables: counts.taut is written
     std::array<std::size_t, 4> by_taut{};    // solutions per taut set: 123, 23, 13, 12
+    std::size_t family_arcs = 0;             // one-cable family arcs (families.csv rows)
     solve::SearchStats stats;
     double total_s = 0.0, solve_s = 0.0;
     std::vector<std::string> names;          // of the unknowns, in box order
