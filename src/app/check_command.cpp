@@ -34,7 +34,9 @@ std::string describe(const io::Config& c, const model::DgpProblem& problem) {
            shortest(in.lengths[2]) + " m, load " + shortest(in.robot.load.norm()) + " N, " + tensions + "; " +
            model::to_string(c.spec.formulation) + " (" + c.formulation_chosen_by + "), epsilon " +
            shortest(c.options.epsilon) + ", bisector " + solve::to_string(c.options.bisector) + ", shaving " +
-           (c.options.shaving ? "on" : "off") + "; limits: " + (limits.empty() ? "none" : limits);
+           (c.options.shaving ? "on" : "off") +
+           (c.slack_cables ? "; slack cables: also each cable slack (R1) and the one-cable families" : "") +
+           "; limits: " + (limits.empty() ? "none" : limits);
 }
 
 namespace {
