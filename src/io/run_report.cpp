@@ -109,10 +109,7 @@ RunReport report_run(const Config& config, const std::vector<model::DgpProblem>&
         }
         // Instance k / per gathers its searches (one, or four with slack cables).
         std::vector<model::ReportedSolution>& all = out.solutions[k / per];
-        const std::size_t before = all.size();
         all.insert(all.end(), reported.begin(), reported.end());
-        if (per > 1) merge_border_duplicates(all);
-        reported.assign(all.begin() + static_cast<long>(std::min(before, all.size())), all.end());
         InstanceSummary& i = instances[k / per];
         if (k % per == 0) {
             i.lengths = config.lengths[k / per];
@@ -120,15 +117,18 @@ RunReport report_run(const Config& config, const std::vector<model::DgpProblem>&
         } else if (r.stopped_by != solve::StopReason::None && i.status == "complete") {
             i.status = status_name(r.stopped_by);
         }
-        for (const model::ReportedSolution& s : reported) {
+        i.boxes += r.stats.boxes;
+        i.pending_boxes += r.pending.size();
+        if (k % per != per - 1) continue;
+        // The instance's last search: its solutions, border duplicates merged, counted.
+        if (per > 1) merge_border_duplicates(all);
+        sort_by_point(all);
+        for (const model::ReportedSolution& s : all) {
             (s.status == solve::SolutionStatus::Certified ? i.certified : i.uncertain)++;
             if (!s.boundary.empty()) ++i.boundary;
             if (s.verified) ++i.verified;
             ++i.by_taut[static_cast<std::size_t>(s.slack_cable + 1)];
         }
-        i.boxes += r.stats.boxes;
-        i.pending_boxes += r.pending.size();
-        if (k % per == per - 1) sort_by_point(all);
     }
     for (const InstanceSummary& i : instances) {
         summary.certified += i.certified;
