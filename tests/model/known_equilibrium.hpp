@@ -13,6 +13,21 @@ struct KnownEquilibrium {
     std::array<double, 12> pose;  // b1, b2, b3 in the base frame, then tau1..tau3
 };
 
+// `k` with its pose set from the points b and the tensions; nullopt when its robot is degenerate.
+inline std::optional<KnownEquilibrium> with_pose(KnownEquilibrium k, const std::array<model::Vec3, 3>& b,
+                                                 const std::array<double, 3>& tau) {
+    for (int i = 0; i < 3; ++i) {
+        for (int c = 0; c < 3; ++c) k.pose[3 * i + c] = b[i](c);
+        k.pose[9 + i] = tau[i];
+    }
+    try {
+        model::validate(k.spec.instance);
+    } catch (const std::invalid_argument&) {
+        return std::nullopt;
+    }
+    return k;
+}
+
 inline std::optional<KnownEquilibrium> random_known_equilibrium(std::mt19937_64& rng) {
     using model::Vec3;
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -65,17 +80,7 @@ inline std::optional<KnownEquilibrium> random_known_equilibrium(std::mt19937_64&
     robot.load = -F;
     for (int i = 0; i < 3; ++i) k.spec.instance.lengths[i] = (a[i] - b[i]).norm();
     k.spec.tension_max = 2.0 * std::max({F.norm(), t1, t2, t3});
-    const double tau[3] = {t1, t2, t3};
-    for (int i = 0; i < 3; ++i) {
-        for (int c = 0; c < 3; ++c) k.pose[3 * i + c] = b[i](c);
-        k.pose[9 + i] = tau[i];
-    }
-    try {
-        model::validate(k.spec.instance);
-    } catch (const std::invalid_argument&) {
-        return std::nullopt;
-    }
-    return k;
+    return with_pose(k, b, {t1, t2, t3});
 }
 
 // The pose in the canonical frame of the problem, the tensions in its unit (|load|).

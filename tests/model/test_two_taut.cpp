@@ -16,16 +16,15 @@
 #include "cdpr/model/tension_direction_filter.hpp"
 #include "cdpr/model/tension_filter.hpp"
 #include "cdpr/solve/serial_driver.hpp"
+#include "known_equilibrium.hpp"
 
 using namespace cdpr;
 using model::Vec3;
 
 namespace {
 
-struct TwoTaut {
-    model::ProblemSpec spec;
-    std::array<double, 12> pose;  // b1, b2, b3 (base frame), tau1..tau3 (the slack one 0)
-};
+// b1, b2, b3 (base frame), tau1..tau3 (the slack one 0)
+using TwoTaut = test::KnownEquilibrium;
 
 // Two forces and the load balance only when their lines meet: cables i, k on lines through a
 // point P, the load through P too, G on its line; the slack cable j a little longer than its
@@ -60,16 +59,7 @@ std::optional<TwoTaut> random_two_taut(std::mt19937_64& rng, int slack) {
     for (int i = 0; i < 3; ++i) k.spec.instance.lengths[i] = (a[i] - b[i]).norm();
     k.spec.instance.lengths[slack] *= 1.05 + 0.2 * std::fabs(u(rng));
     k.spec.slack_cable = slack;
-    for (int i = 0; i < 3; ++i) {
-        for (int c = 0; c < 3; ++c) k.pose[3 * i + c] = b[i](c);
-        k.pose[9 + i] = tau[i];
-    }
-    try {
-        model::validate(k.spec.instance);
-    } catch (const std::invalid_argument&) {
-        return std::nullopt;
-    }
-    return k;
+    return test::with_pose(k, b, tau);
 }
 
 // The platform's rigid motion from B' to b (Kabsch), applied to G'.
