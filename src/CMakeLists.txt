@@ -25,6 +25,7 @@ add_library(cdpr_core
   solve/hc4_contractor.cpp
   solve/krawczyk.cpp
   solve/newton_polish.cpp
+  solve/quadratic_terms.cpp
   solve/search.cpp
   solve/serial_driver.cpp
   solve/shaving_contractor.cpp

@@ -145,6 +145,53 @@ std::vector<int> Tape::variables_of(int e) const {
     return vars;
 }
 
+std::vector<int> Tape::variables_of_derivative(int e, int j) const {
+    std::vector<int> vars;
+    const int root = jac_roots_[e * num_vars_ + j];
+    if (root < 0) return vars;
+    std::vector<char> seen(num_nodes(), 0);
+    std::vector<int> stack{root};
+    while (!stack.empty()) {
+        const int i = stack.back();
+        stack.pop_back();
+        if (seen[i]) continue;
+        seen[i] = 1;
+        if (op_[i] == Op::Var) {
+            vars.push_back(a_[i]);
+        } else if (op_[i] != Op::Const) {
+            stack.push_back(a_[i]);
+            if (b_[i] >= 0) stack.push_back(b_[i]);
+        }
+    }
+    std::sort(vars.begin(), vars.end());
+    vars.erase(std::unique(vars.begin(), vars.end()), vars.end());
+    return vars;
+}
+
+int Tape::polynomial_degree(int e) const {
+    std::vector<int> degree(num_nodes(), 0);  // -1: not a polynomial
+    auto sum = [](int a, int b) { return a < 0 || b < 0 ? -1 : a + b; };
+    for (int k = cone_begin_[e]; k < cone_begin_[e + 1]; ++k) {
+        const int i = cone_[k];
+        const int a = op_[i] == Op::Var || op_[i] == Op::Const ? 0 : degree[a_[i]];
+        const int b = b_[i] >= 0 ? degree[b_[i]] : 0;
+        switch (op_[i]) {
+            case Op::Var: degree[i] = 1; break;
+            case Op::Const: degree[i] = 0; break;
+            case Op::Add:
+            case Op::Sub: degree[i] = a < 0 || b < 0 ? -1 : std::max(a, b); break;
+            case Op::Mul: degree[i] = sum(a, b); break;
+            case Op::Div: degree[i] = b == 0 ? a : -1; break;
+            case Op::Sqr: degree[i] = sum(a, a); break;
+            case Op::Sqrt: degree[i] = a == 0 ? 0 : -1; break;
+            case Op::Neg:
+            case Op::AddC:
+            case Op::MulC: degree[i] = a; break;
+        }
+    }
+    return degree[roots_[e]];
+}
+
 namespace {
 inline double sq(double x) { return x * x; }
 inline Interval sq(const Interval& x) { return interval::sqr(x); }

@@ -181,7 +181,8 @@ SearchResult Search::run(const Box& start, std::uint64_t bisection_budget) {
         Box box = stack.back();
         stack.pop_back();
         if (process(box, found, result.stats) != Fate::Split) continue;
-        const Interval* J = newton_.last_jacobian_valid() ? newton_.last_jacobian() : nullptr;
+        const bool smear = options_.bisector == Bisector::Smear && newton_.last_jacobian_valid();
+        const Interval* J = smear ? newton_.last_jacobian() : nullptr;  // made on demand (krawczyk.hpp)
         // The candidates: the variables worth splitting, among the first split_first ones while
         // one of those is (System::split_first); process() left at least one.
         bool candidate[interval::kMaxDim];

@@ -42,7 +42,7 @@ def main():
             return True
 
         write("batch.yaml", batch_text)
-        write("limited.yaml", batch_text + "  max_boxes: 30000\n")
+        write("limited.yaml", batch_text + "  max_boxes: 12000\n")  # stops in the second of ~8,000 boxes each
         alone = []
         for k, lengths in enumerate(LENGTHS):
             write(f"alone{k}.yaml", base.replace(single_line, "  lengths: " + json.dumps(lengths)))

@@ -181,7 +181,7 @@ TEST_CASE("a job's residual boxes are disjoint sub-boxes of its box and lose no 
     std::mt19937_64 rng(4242);
     int held = 0, with_residual = 0;
     for (const std::uint64_t n : {1, 5, 50}) {
-        for (int trial = 0; trial < 16; ++trial) {
+        for (int trial = 0; trial < 24; ++trial) {
             // Half the jobs anywhere in the domain, half around one of the known solutions.
             const bool around = trial % 2 == 1;
             const Box job = around ? random_box_around(known[(trial / 2) % known.size()].enclosure, domain, rng)
@@ -201,8 +201,8 @@ TEST_CASE("a job's residual boxes are disjoint sub-boxes of its box and lose no 
             if (trial < 4) check_finish_gives_the_same(search, job, r);
         }
     }
-    INFO(held << " jobs held a known solution, " << with_residual << " of 48 left work");
-    CHECK(held >= 24);           // every box built around a solution holds it
+    INFO(held << " jobs held a known solution, " << with_residual << " of 72 left work");
+    CHECK(held >= 36);           // every box built around a solution holds it
     CHECK(with_residual >= 16);  // many jobs end with work left, or (a) shows nothing
 }
 

@@ -56,6 +56,12 @@ public:
 
     // Indices of the variables equation e depends on, ascending.
     std::vector<int> variables_of(int e) const;
+    // Indices of the variables d f_e / d x_j depends on as a formula, ascending (empty when it is
+    // identically 0): d^2 f_e / dx_j dx_l is identically 0 for every other l.
+    std::vector<int> variables_of_derivative(int e, int j) const;
+    // The degree of f_e as a polynomial in the variables (0 for a constant), or -1 when it is not
+    // one (a division by, or a square root of, a non-constant).
+    int polynomial_degree(int e) const;
 
 private:
     enum class Forward { Ok, Unbounded, Undefined };

@@ -11,12 +11,20 @@
 // step also applies the slope form f(X) ⊂ f(m) + S(X, m)(X - m) as a cheap exclusion test,
 // and optionally a Hansen-Sengupta (preconditioned Gauss-Seidel) sweep, which contracts more
 // than K on boxes where Newton cannot yet certify.
+// When those equations are polynomials of degree <= 2 (R1), the step uses the exact expansion
+// f(m + d) = f(m) + J(m) d + sum c_jl d_j d_l instead (quadratic_terms.hpp), preconditioned term by
+// term: K(X) ⊂ m - C f(m) + (I - C J(m)) d - sum (C c_jl) d_j d_l, with d_j^2 in [0, r_j^2];
+// the slope matrix S(X, m) = J(m) + H d / 2 and J(X) = J(m) + H d come from the same terms,
+// preconditioned too, for Hansen-Sengupta and the uniqueness test.
 // Uses the first num_vars equations of the tape (the square system; any further ones are
 // redundant and left to HC4). All buffers are members: one Krawczyk per thread, no allocation.
 #include <array>
+#include <optional>
+#include <vector>
 
 #include "cdpr/expr/tape.hpp"
 #include "cdpr/interval/box.hpp"
+#include "cdpr/solve/quadratic_terms.hpp"
 
 namespace cdpr::solve {
 
@@ -32,7 +40,7 @@ public:
     bool proves_unique(const interval::Box& box, expr::Workspace& w);
     // The slope matrix S(X, m) of the last step (J(X) if proves_unique was called after it),
     // row-major, and whether it was bounded.
-    const interval::Interval* last_jacobian() const { return J_.data(); }
+    const interval::Interval* last_jacobian();
     bool last_jacobian_valid() const { return jacobian_valid_; }
 
 private:
@@ -41,13 +49,26 @@ private:
     // Computes K(box) into K_ from the given enclosure of f(X) - f(m); false when it is
     // unbounded or its midpoint matrix is singular.
     bool krawczyk_image(const interval::Box& box, expr::Workspace& w, bool& excluded, Enclosure enclosure);
+    // The cheap exclusion tests before preconditioning: 0 ∉ f(m) + J_ (X - m), and with the
+    // quadratic terms 0 ∉ f(m) + J(m) d + sum c_jl d_j d_l.
+    bool excluded_first_order() const;
+    bool excluded_second_order() const;
+    // M = I - C J_ and C f(m); then, with the quadratic terms, their part (krawczyk.cpp).
+    void first_order(const double (&C)[interval::kMaxDim][interval::kMaxDim], bool point);
+    void second_order(const double (&C)[interval::kMaxDim][interval::kMaxDim], Enclosure enclosure, double* lower,
+                      double* upper);
 
     const expr::Tape* tape_;
     int n_;
     std::array<interval::Interval, interval::kMaxDim * interval::kMaxDim> J_{};
-    // M = I - C J(X): its entries' magnitudes, and 1 - M_ii (Hansen-Sengupta's divisors).
+    // M = I - C J(X): its entries' magnitudes, and M_ii (1 - M_ii: Hansen-Sengupta's divisors).
     std::array<double, interval::kMaxDim * interval::kMaxDim> M_mag_{};
-    std::array<interval::Interval, interval::kMaxDim> fX_{}, fm_{}, K_{}, Cf_{}, H_{}, one_minus_M_diag_{};
+    std::array<interval::Interval, interval::kMaxDim> fX_{}, fm_{}, K_{}, Cf_{}, H_{}, M_diag_{};
+    std::array<double, interval::kMaxDim> r_{};  // r_j >= |X_j - m_j|
+    std::optional<QuadraticTerms> quadratic_;
+    // Per pair p and row i of C (at p * kMaxDim + i): bounds of |Q_ip|, max(Q_ip, 0), max(-Q_ip, 0).
+    std::vector<double> Q_mag_, Q_pos_, Q_neg_;
+    bool slopes_pending_ = false;  // J_ holds J(m): last_jacobian() widens it to S(X, m)
     bool hansen_sengupta_ = true;
     std::array<double, interval::kMaxDim> m_{};
     bool jacobian_valid_ = false;

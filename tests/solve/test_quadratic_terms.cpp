@@ -1,0 +1,165 @@
+// The second-order path of Krawczyk (quadratic_terms.hpp): the terms found on a tape are its exact
+// expansion, only polynomials of degree <= 2 get them, and Newton steps with them keep every root
+// of random quadratic systems built like R1 (sums of squares, bilinear terms, interval constants).
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "cdpr/interval/fp_state.hpp"
+#include "cdpr/solve/krawczyk.hpp"
+#include "cdpr/solve/quadratic_terms.hpp"
+
+using namespace cdpr;
+using interval::Box;
+using interval::Interval;
+
+namespace {
+// n equations with the root p: even e a "length" sum_j (x_j - a_j)^2 - |p - a|^2 over some
+// variables (one-sided squares, as R1's (5) and (6)); odd e random bilinear and square terms in
+// (x - p) plus a linear part, with some coefficients thick intervals that hold the exact ones.
+struct RandomQuadratic {
+    expr::Graph g;
+    std::vector<expr::Expr> eqs;
+    std::vector<double> p;
+};
+
+RandomQuadratic random_quadratic(int n, std::mt19937& rng, bool thick_constants = true) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    RandomQuadratic s;
+    for (int i = 0; i < n; ++i) s.p.push_back(2.0 * u(rng));
+    std::vector<expr::Expr> x;
+    for (int i = 0; i < n; ++i) x.push_back(expr::variable(s.g, i));
+    auto thick = [&](double c) {  // an enclosure of c, sometimes a wide one
+        const double r = thick_constants && u(rng) > 0.5 ? 1e-3 * std::fabs(c) : 0.0;
+        return expr::constant(s.g, Interval(c - r, c + r));
+    };
+    for (int e = 0; e < n; ++e) {
+        expr::Expr f = expr::constant(s.g, 0.0);
+        if (e % 2 == 0) {
+            double rho2 = 0.0;
+            for (int j = 0; j < n; ++j) {
+                if (j != e && u(rng) < 0.0) continue;
+                const double a = 3.0 * u(rng);
+                f = f + sqr(x[j] - a);
+                rho2 += (s.p[j] - a) * (s.p[j] - a);
+            }
+            f = f - rho2;  // rho2 rounded: p is a root only up to rounding, so the test checks f(p) below
+        } else {
+            for (int j = 0; j < n; ++j) {
+                f = f + thick(u(rng)) * (x[j] - s.p[j]);
+                for (int l = j; l < n; ++l)
+                    if (u(rng) > 0.6) f = f + thick(u(rng)) * ((x[j] - s.p[j]) * (x[l] - s.p[l]));
+            }
+        }
+        s.eqs.push_back(f);
+    }
+    return s;
+}
+}  // namespace
+
+TEST_CASE("the quadratic terms of a tape are its exact expansion about any centre", "[solve]") {
+    const interval::ScopedFpState fp;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    for (int trial = 0; trial < 50; ++trial) {
+        const int n = 2 + trial % 11;
+        const bool thick = trial % 2 == 1;
+        RandomQuadratic s = random_quadratic(n, rng, thick);
+        const expr::Tape t(s.g, s.eqs, n);
+        const auto q = solve::QuadraticTerms::of(t);
+        REQUIRE(q);
+        expr::Workspace w;
+        t.prepare(w);
+        for (int k = 0; k < 20; ++k) {
+            Box m(n), x(n);
+            std::vector<double> d(n);
+            for (int i = 0; i < n; ++i) {
+                m[i] = Interval(u(rng));
+                x[i] = Interval(u(rng));
+                d[i] = x[i].lo() - m[i].lo();
+            }
+            std::vector<Interval> fm(n), J(n * n), fx(n);
+            REQUIRE(t.jacobian(m, fm.data(), J.data(), w, n));
+            t.eval(x, fx.data(), w, n);
+            // f(x) ∈ f(m) + J(m) d + sum c_ejl d_j d_l, in interval arithmetic
+            std::vector<Interval> expansion = fm;
+            for (int e = 0; e < n; ++e)
+                for (int j = 0; j < n; ++j) expansion[e] += J[e * n + j] * Interval(d[j]);
+            for (const auto& term : q->terms) {
+                CHECK(term.lo <= term.hi);
+                CHECK(term.mid - term.rad <= term.lo);
+                CHECK(term.hi <= term.mid + term.rad);
+                expansion[term.e] += Interval(term.lo, term.hi) * (Interval(d[term.j]) * Interval(d[term.l]));
+            }
+            for (int e = 0; e < n; ++e) {
+                INFO("trial " << trial << " equation " << e);
+                CHECK(!interval::intersect(expansion[e], fx[e]).is_empty());  // both hold the exact f(x)
+                if (!thick) CHECK(expansion[e].width() < 1e-9 * (1.0 + expansion[e].mag()));
+            }
+        }
+    }
+}
+
+TEST_CASE("only polynomials of degree at most 2 get quadratic terms, with their structure", "[solve]") {
+    expr::Graph g;
+    const auto x = expr::variable(g, 0), y = expr::variable(g, 1);
+    const auto q = solve::QuadraticTerms::of(expr::Tape(g, {x * y - 1.0, sqr(x) + y / 4.0}, 2));
+    REQUIRE(q);
+    // x y in f_0 (coefficient 1 of d_x d_y), x^2 in f_1 (coefficient 1 of d_x^2): nothing else.
+    REQUIRE(q->terms.size() == 2);
+    CHECK(q->pairs == std::vector<std::pair<int, int>>{{0, 0}, {0, 1}});
+    CHECK((q->terms[0].e == 1 && q->terms[0].lo <= 1.0 && 1.0 <= q->terms[0].hi));
+    CHECK((q->terms[1].e == 0 && q->terms[1].lo <= 1.0 && 1.0 <= q->terms[1].hi));
+    CHECK_FALSE(solve::QuadraticTerms::of(expr::Tape(g, {x * y * x, y - 1.0}, 2)));           // cubic
+    CHECK_FALSE(solve::QuadraticTerms::of(expr::Tape(g, {x / y, y - 1.0}, 2)));               // rational
+    CHECK_FALSE(solve::QuadraticTerms::of(expr::Tape(g, {sqrt(x) - 1.0, y - 1.0}, 2)));       // root
+    CHECK(solve::QuadraticTerms::of(expr::Tape(g, {x / 3.0 - sqrt(expr::constant(g, 2.0)), y}, 2)));  // constants
+    CHECK(solve::QuadraticTerms::of(expr::Tape(g, {x - 1.0, y - 1.0, x * y * y}, 2)));  // only the square part counts
+}
+
+TEST_CASE("second-order Newton steps keep every root of random R1-like quadratic systems", "[solve]") {
+    const interval::ScopedFpState fp;  // as the search runs
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int unique = 0, excluded = 0, trials = 0;
+    for (int trial = 0; trial < 600; ++trial) {
+        const int n = 2 + trial % 11;
+        RandomQuadratic s = random_quadratic(n, rng);
+        const expr::Tape t(s.g, s.eqs, n);
+        expr::Workspace w;
+        t.prepare(w);
+        // p is a root of the exact system up to the rounding of the constants: check that every
+        // equation's enclosure at p holds 0, or skip the system.
+        Box pb(n);
+        for (int i = 0; i < n; ++i) pb[i] = Interval(s.p[i]);
+        std::vector<Interval> fp_(n);
+        t.eval(pb, fp_.data(), w, n);
+        bool root = true;
+        for (const Interval& v : fp_) root = root && v.contains_zero();
+        if (!root) continue;
+        ++trials;
+        solve::Krawczyk k(t, trial % 2 == 0);
+        // boxes around p, some tight (the certificate), some wide (the exclusion and contraction)
+        const double rad = std::ldexp(1.0, -static_cast<int>(trial % 12));
+        Box b(n);
+        for (int i = 0; i < n; ++i) b[i] = {s.p[i] - rad * u(rng), s.p[i] + rad * u(rng)};
+        for (int it = 0; it < 5; ++it) {
+            INFO("trial " << trial << " n " << n << " step " << it);
+            const auto o = k.step(b, w);
+            REQUIRE(o != solve::Krawczyk::Outcome::NoSolution);
+            REQUIRE(b.contains(s.p.data()));
+            if (o == solve::Krawczyk::Outcome::Unique) {
+                ++unique;
+                break;
+            }
+        }
+        // a box beside p (shifted by 3 widths in one variable) is often excluded outright
+        Box away(n);
+        for (int i = 0; i < n; ++i) away[i] = {s.p[i] - rad, s.p[i] + rad};
+        away[0] = {s.p[0] + 5 * rad, s.p[0] + 7 * rad};
+        excluded += k.step(away, w) == solve::Krawczyk::Outcome::NoSolution;
+    }
+    CHECK(trials > 400);
+    CHECK(unique > trials / 4);     // the certificate fires
+    CHECK(excluded > trials / 10);  // and the exclusion
+}
