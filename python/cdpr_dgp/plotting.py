@@ -1,9 +1,10 @@
-"""plot_poses(result): the drawings of scripts/plot_poses as matplotlib figures."""
+"""plot_poses(result), plot_map(result): the drawings of scripts/plot_poses and scripts/plot_map as
+matplotlib figures."""
 from __future__ import annotations
 
-from typing import Any, List
+from typing import Any, List, Optional, Tuple
 
-from . import poses_plot
+from . import map_plot, poses_plot
 
 
 def plot_poses(result: Any, instance: int = 0, columns: int = 3, title: str = "solutions") -> List[Any]:
@@ -26,3 +27,15 @@ def plot_poses(result: Any, instance: int = 0, columns: int = 3, title: str = "s
             "g": [float(r[n]) for n in ("gx", "gy", "gz")],
         })
     return poses_plot.figures(robot, solutions, title, columns)
+
+
+def plot_map(result: Any, x: Optional[str] = None, y: Optional[str] = None, slices: int = 6) -> List[Tuple[str, Any]]:
+    """The workspace maps of a batch result (scripts/plot_map): a list of (name, figure) with
+    names "solutions", "stable" and, with slack cables, "taut". x, y: "rho1", "rho2" or "rho3"
+    (by default the two with the most distinct values); at most `slices` panels. Needs matplotlib."""
+    if "instances.csv" not in result.files:
+        raise ValueError("plot_map needs a batch result (cables.batch or solve_batch)")
+    slack = bool(result.summary["config"].get("search", {}).get("slack_cables", False))
+    instances = map_plot.instances_from_csv(result.files["instances.csv"].decode("utf-8"),
+                                            result.files["solutions.csv"].decode("utf-8"), slack)
+    return map_plot.figures(instances, "", x, y, slices, slack)

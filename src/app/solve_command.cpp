@@ -276,7 +276,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
                                             : " uncertain boxes that may hold more (or none)");
         char line[512];
         std::snprintf(line, sizeof line, "%s%s in %.2f s, %llu boxes; written to %s", found.c_str(),
-                      config.batch ? (" over " + std::to_string(problems.size()) + " instances").c_str() : "",
+                      config.batch ? (" over " + std::to_string(config.lengths.size()) + " instances").c_str() : "",
                       summary.total_s, static_cast<unsigned long long>(summary.stats.boxes), shown_dir.string().c_str());
         if (first.tension_capped() || summary.stats.beyond_cap > 0)
             std::cout << (first.tension_capped() ? "Tension cap " + io::shortest(first.tension_max()) + " N (search.tension_max): "

@@ -135,3 +135,8 @@ endif()
 add_test(NAME "e2e: plot poses"
          COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_plot_poses.py $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
 set_tests_properties("e2e: plot poses" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1500)
+
+# scripts/plot_map on a solved grid batch (skipped, exit 77, as plot poses).
+add_test(NAME "e2e: plot map"
+         COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_plot_map.py $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
+set_tests_properties("e2e: plot map" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1500)
