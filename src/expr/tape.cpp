@@ -109,25 +109,45 @@ Tape::Tape(const Graph& graph, const std::vector<Expr>& equations, int num_vars)
         close_cone(cone_);
     }
     cone_begin_.push_back(static_cast<int>(cone_.size()));
-    // Prefix unions over the equations [0, rows): of the cones of first[e] and, if given, of
-    // per_var[e * n + j] (eval: the equations; jacobian: with their derivatives; slopes: the
-    // equations at the centre with their slopes). Marks accumulate over rows.
-    auto prefix_unions = [&](const std::vector<int>& first, const std::vector<int>* per_var, std::vector<int>& begin,
-                             std::vector<int>& out) {
-        begin.push_back(0);
-        std::fill(in_cone.begin(), in_cone.end(), 0);
-        for (int e = 0; e < m; ++e) {
-            in_cone[first[e]] = 1;
-            if (per_var)
-                for (int j = 0; j < n; ++j)
-                    if ((*per_var)[e * n + j] >= 0) in_cone[(*per_var)[e * n + j]] = 1;
-            close_cone(out);
-            begin.push_back(static_cast<int>(out.size()));
-        }
-    };
-    prefix_unions(roots_, nullptr, union_begin_, union_);
-    prefix_unions(roots_, &jac_roots_, jac_union_begin_, jac_union_);
-    prefix_unions(centre_roots_, &slope_roots_, slope_union_begin_, slope_union_);
+    // The unions the solver's passes use: of all equations, and of the square system's rows.
+    for (const Pass pass : {Pass::Eval, Pass::Jacobian, Pass::Slopes}) {
+        RowUnion& u = unions_[static_cast<int>(pass)];
+        u.all = make_union(pass, m);
+        u.square = make_union(pass, std::min(n, m));
+    }
+}
+
+// The nodes of the cones of equations [0, rows) for a pass (Eval: the equations; Jacobian: with
+// their derivatives; Slopes: the equations at the centre with their slopes), in slot order.
+std::vector<int> Tape::make_union(Pass pass, int rows) const {
+    const int n = num_vars_;
+    const std::vector<int>& first = pass == Pass::Slopes ? centre_roots_ : roots_;
+    const std::vector<int>* per_var = pass == Pass::Eval ? nullptr : pass == Pass::Jacobian ? &jac_roots_ : &slope_roots_;
+    std::vector<char> in(num_nodes(), 0);
+    for (int e = 0; e < rows; ++e) {
+        in[first[e]] = 1;
+        if (per_var)
+            for (int j = 0; j < n; ++j)
+                if ((*per_var)[e * n + j] >= 0) in[(*per_var)[e * n + j]] = 1;
+    }
+    for (int i = num_nodes() - 1; i >= 0; --i) {  // children have smaller slots
+        if (!in[i] || op_[i] == Op::Var || op_[i] == Op::Const) continue;
+        in[a_[i]] = 1;
+        if (b_[i] >= 0) in[b_[i]] = 1;
+    }
+    std::vector<int> out;
+    for (int i = 0; i < num_nodes(); ++i)
+        if (in[i]) out.push_back(i);
+    return out;
+}
+
+template <class T, class Input>
+Tape::Forward Tape::forward_union(Pass pass, int rows, const Input& x, T* v) const {
+    const RowUnion& u = unions_[static_cast<int>(pass)];
+    const std::vector<int>* nodes = rows == num_equations() ? &u.all : rows == std::min(num_vars_, num_equations()) ? &u.square : nullptr;
+    if (nodes) return forward(nodes->data(), nodes->data() + nodes->size(), x, v);
+    const std::vector<int> other = make_union(pass, rows);  // a count the solver does not use
+    return forward(other.data(), other.data() + other.size(), x, v);
 }
 
 void Tape::prepare(Workspace& w) const {
@@ -253,7 +273,7 @@ Tape::Forward Tape::forward(int e, const Input& x, T* v) const {
 // per-equation passes, which tell which equations are affected.
 template <class T, class Input>
 Tape::Forward Tape::forward_rows(int rows, const Input& x, T* v) const {
-    return forward(union_.data() + union_begin_[rows - 1], union_.data() + union_begin_[rows], x, v);
+    return forward_union(Pass::Eval, rows, x, v);
 }
 
 Interval Tape::eval(int e, const Box& box, Workspace& w) const {
@@ -366,8 +386,7 @@ bool Tape::jacobian(const Box& box, Interval* f, Interval* J, Workspace& w, int 
     const int n = num_vars_, m = rows < 0 ? num_equations() : rows;
     if (m == 0) return true;
     const Interval* v = w.v.data();
-    if (forward(jac_union_.data() + jac_union_begin_[m - 1], jac_union_.data() + jac_union_begin_[m], box,
-                w.v.data()) != Forward::Ok) {
+    if (forward_union(Pass::Jacobian, m, box, w.v.data()) != Forward::Ok) {
         std::fill(f, f + m, Interval::entire());
         return false;
     }
@@ -388,8 +407,7 @@ bool Tape::slopes(const Box& box, const double* centre, Interval* f_centre, Inte
     const int n = num_vars_, m = rows < 0 ? num_equations() : rows;
     if (m == 0) return true;
     const Interval* v = w.v.data();
-    if (forward(slope_union_.data() + slope_union_begin_[m - 1], slope_union_.data() + slope_union_begin_[m],
-                BoxAndCentre{box, centre, n}, w.v.data()) != Forward::Ok) {
+    if (forward_union(Pass::Slopes, m, BoxAndCentre{box, centre, n}, w.v.data()) != Forward::Ok) {
         std::fill(f_centre, f_centre + m, Interval::entire());
         return false;
     }

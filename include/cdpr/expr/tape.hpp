@@ -82,19 +82,23 @@ private:
     std::vector<int> roots_;
     std::vector<int> cone_begin_;    // cone of e: cone_[cone_begin_[e] .. cone_begin_[e+1])
     std::vector<int> cone_;
-    // Union of the cones of equations [0, m): union_[union_begin_[m - 1] .. union_begin_[m]), in order.
-    std::vector<int> union_begin_;
-    std::vector<int> union_;
-    // d f_e / d x_j at jac_roots_[e * num_vars + j] (-1: identically 0), and the prefix unions of
-    // the cones of the equations and their derivatives, as above.
+    // d f_e / d x_j at jac_roots_[e * num_vars + j] (-1: identically 0); the slope of f_e in x_j
+    // at slope_roots_[e * num_vars + j] (-1: identically 0) and f_e at the centre at
+    // centre_roots_[e].
     std::vector<int> jac_roots_;
-    std::vector<int> jac_union_begin_;
-    std::vector<int> jac_union_;
-    // The slope of f_e in x_j at slope_roots_[e * num_vars + j] (-1: identically 0), f_e at the
-    // centre at centre_roots_[e], and the prefix unions of their cones.
     std::vector<int> slope_roots_, centre_roots_;
-    std::vector<int> slope_union_begin_;
-    std::vector<int> slope_union_;
+    // The nodes one pass over equations [0, rows) evaluates, in slot order, kept for the two
+    // counts the solver uses (all equations, the square system's num_vars); any other is made on
+    // demand. One list per kept count rather than per prefix: the tape is most of a problem's
+    // memory, and a batch holds one problem per instance.
+    enum class Pass { Eval, Jacobian, Slopes };
+    struct RowUnion {
+        std::vector<int> all, square;
+    };
+    RowUnion unions_[3];
+    std::vector<int> make_union(Pass pass, int rows) const;
+    template <class T, class Input>
+    Forward forward_union(Pass pass, int rows, const Input& x, T* v) const;
 };
 
 }  // namespace cdpr::expr
