@@ -99,6 +99,16 @@ const char* stop_name(solve::StopReason r) {
     return "";
 }
 
+
+// How many ranks of the run share this machine's memory (each builds every problem of a batch).
+int ranks_on_this_machine(const boost::mpi::communicator& world) {
+    MPI_Comm local;
+    if (MPI_Comm_split_type(world, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &local) != MPI_SUCCESS) return world.size();
+    int n = world.size();
+    MPI_Comm_size(local, &n);
+    MPI_Comm_free(&local);
+    return n;
+}
 }  // namespace
 
 int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
@@ -123,7 +133,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
             loaded->spec.formulation = *args.formulation;
             loaded->formulation_chosen_by = "--formulation";
         }
-        problems = io::make_problems(*loaded);
+        problems = io::make_problems(*loaded, world ? ranks_on_this_machine(*world) : 1);
         shown_dir = args.out ? *args.out : fs::path("results") / (loaded->name.empty() ? "run" : loaded->name);
         checkpoint_path = checkpoint_file(*loaded, shown_dir);
         if (master) {

@@ -4,6 +4,7 @@
 #include <optional>
 #include <sstream>
 
+#include "cdpr/io/batch_memory.hpp"
 #include "cdpr/io/families_csv.hpp"
 #include "cdpr/io/pending_csv.hpp"
 #include "cdpr/io/provenance.hpp"
@@ -12,11 +13,24 @@
 
 namespace cdpr::io {
 
-std::vector<model::DgpProblem> make_problems(const Config& config) {
+std::vector<model::DgpProblem> make_problems(const Config& config, int copies_here) {
     std::vector<model::DgpProblem> out;
     out.reserve(config.problem_count());
+    const std::size_t per_instance = config.problems_per_instance();
+    std::optional<std::uint64_t> heap_before;
     for (std::size_t p = 0; p < config.problem_count(); ++p) {
-        const std::size_t k = p / config.problems_per_instance();
+        const std::size_t k = p / per_instance;
+        // What the second instance takes (the first may set up shared state), against what this
+        // machine has: refuse now a batch that would be killed for memory later.
+        if (p == per_instance && config.lengths.size() > 2) heap_before = heap_in_use_bytes();
+        if (p == 2 * per_instance && heap_before) {
+            const std::optional<std::uint64_t> after = heap_in_use_bytes(), available = available_memory_bytes();
+            if (after && available && *after > *heap_before)
+                if (auto why = batch_memory_error(config.lengths.size(),
+                                                  *after - *heap_before + per_instance * sizeof(model::DgpProblem),
+                                                  copies_here, *available))
+                    throw ConfigError(config.locate(*why));
+        }
         try {
             out.emplace_back(config.sub_problem(p));
         } catch (const std::invalid_argument& e) {

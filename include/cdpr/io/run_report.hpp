@@ -18,8 +18,9 @@
 namespace cdpr::io {
 
 // The problems of a config (Config::sub_problem: one per instance, or four with slack cables);
-// DgpProblem's std::invalid_argument becomes a located ConfigError.
-std::vector<model::DgpProblem> make_problems(const Config& config);
+// DgpProblem's std::invalid_argument becomes a located ConfigError, and so does a batch too large
+// for this machine's memory when `copies_here` processes build it (batch_memory.hpp).
+std::vector<model::DgpProblem> make_problems(const Config& config, int copies_here = 1);
 
 // Polled during the report phase of a complete search: the instance being lifted, its lift's
 // boxes so far and the lift's boxes so far of all instances; returns why to stop
