@@ -78,6 +78,11 @@ Krawczyk::Krawczyk(const expr::Tape& tape, bool hansen_sengupta)
     }
 }
 
+// r_j r_l as a factor of a further product: flushed to 0 below 2^-1022, it would lose that much
+// times a coefficient that may be huge (flush_bound covers 2^-1022 per product, not that), so it
+// is taken no smaller than 2^-1022.
+double Krawczyk::radius_product(int j, int l) const { return std::max(r_[j] * r_[l], DBL_MIN); }
+
 // 0 must lie in f(m) + J(X)(X - m) (or S(X, m)(X - m)) ⊂ f(m) ± |J| r for every equation.
 bool Krawczyk::excluded_first_order() const {
     const int n = n_;
@@ -104,11 +109,11 @@ bool Krawczyk::excluded_second_order() const {
     }
     for (const QuadraticTerms::Term& t : quadratic_->terms) {
         if (t.j == t.l) {
-            const double rr = r_[t.j] * r_[t.j];
+            const double rr = radius_product(t.j, t.j);
             above[t.e] += std::max(t.hi, 0.0) * rr;
             below[t.e] += std::max(-t.lo, 0.0) * rr;
         } else {
-            const double v = std::max(-t.lo, t.hi) * (r_[t.j] * r_[t.l]);
+            const double v = std::max(-t.lo, t.hi) * radius_product(t.j, t.l);
             above[t.e] += v;
             below[t.e] += v;
         }
@@ -263,7 +268,7 @@ void Krawczyk::second_order(const double (&C)[kMaxDim][kMaxDim], Enclosure enclo
         const auto [j, l] = q.pairs[p];
         const double* mag = &Q_mag_[p * kMaxDim];
         if (j == l) {
-            const double rr = r_[j] * r_[j], r2 = 2.0 * r_[j];
+            const double rr = radius_product(j, j), r2 = 2.0 * r_[j];
             const double* pos = &Q_pos_[p * kMaxDim];
             const double* neg = &Q_neg_[p * kMaxDim];
             for (int i = 0; i < n; ++i) {
@@ -272,7 +277,7 @@ void Krawczyk::second_order(const double (&C)[kMaxDim][kMaxDim], Enclosure enclo
                 Ms[j][i] += mag[i] * r2;
             }
         } else {
-            const double rr = r_[j] * r_[l], rj = r_[j], rl = r_[l];
+            const double rr = radius_product(j, l), rj = r_[j], rl = r_[l];
             for (int i = 0; i < n; ++i) {
                 const double v = mag[i] * rr;
                 up[i] += v;

@@ -163,3 +163,92 @@ TEST_CASE("second-order Newton steps keep every root of random R1-like quadratic
     CHECK(unique > trials / 4);     // the certificate fires
     CHECK(excluded > trials / 10);  // and the exclusion
 }
+
+TEST_CASE("second-order steps never certify a box holding two roots of a quadratic system", "[solve]") {
+    // f_e(x) = (u_e . (x - p)) (v_e . (x - q)): every equation vanishes at p and at q, so no box
+    // holding both may be proved to hold one zero (a certificate from J(m) alone, or from slopes,
+    // would be: mutations of the Hessian term's factor in J(X)).
+    const interval::ScopedFpState fp;
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int tried = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+        const int n = 2 + trial % 4;
+        std::vector<double> p(n), q(n);
+        for (int i = 0; i < n; ++i) {
+            p[i] = u(rng);
+            q[i] = p[i] + std::ldexp(u(rng), -static_cast<int>(trial % 8));  // from far apart to close
+        }
+        expr::Graph g;
+        std::vector<expr::Expr> x, eqs;
+        for (int i = 0; i < n; ++i) x.push_back(expr::variable(g, i));
+        for (int e = 0; e < n; ++e) {
+            expr::Expr a = expr::constant(g, 0.0), b = expr::constant(g, 0.0);
+            for (int j = 0; j < n; ++j) {
+                a = a + u(rng) * (x[j] - p[j]);
+                b = b + u(rng) * (x[j] - q[j]);
+            }
+            eqs.push_back(a * b);
+        }
+        const expr::Tape t(g, eqs, n);
+        REQUIRE(solve::QuadraticTerms::of(t));
+        expr::Workspace w;
+        t.prepare(w);
+        solve::Krawczyk k(t, trial % 2 == 0);
+        Box b(n);
+        for (int i = 0; i < n; ++i) {
+            const double lo = std::min(p[i], q[i]), hi = std::max(p[i], q[i]), margin = (hi - lo + 1e-3) * std::fabs(u(rng));
+            b[i] = {lo - margin, hi + margin * std::fabs(u(rng))};
+        }
+        ++tried;
+        INFO("trial " << trial << " n " << n);
+        CHECK_FALSE(k.proves_unique(b, w));
+        for (int it = 0; it < 4; ++it) {
+            const auto o = k.step(b, w);
+            REQUIRE(o != solve::Krawczyk::Outcome::NoSolution);
+            CHECK(o != solve::Krawczyk::Outcome::Unique);
+            REQUIRE(b.contains(p.data()));
+            REQUIRE(b.contains(q.data()));
+        }
+    }
+    CHECK(tried == 3000);
+}
+
+TEST_CASE("second-order steps keep a root where the radii's products underflow (flush-to-zero)", "[solve][ftz]") {
+    // f(x) = k - (c x) x near x = 1e-150 with a box of radius 1e-156: r^2 flushes to 0 while the
+    // preconditioned coefficient is about 1 / (2 m) ~ 5e149 (found by the review of this code).
+    const interval::ScopedFpState fp;
+    const double m = 1e-150, r = 1e-156, c = 1e6;
+    for (const double at : {0.5, -0.3, 0.9}) {
+        const double x0 = m + at * r, k = c * x0 * x0;
+        expr::Graph g;
+        const auto x = expr::variable(g, 0);
+        const expr::Tape t(g, {expr::constant(g, k) - (c * x) * x}, 1);
+        REQUIRE(solve::QuadraticTerms::of(t));
+        expr::Workspace w;
+        t.prepare(w);
+        auto f = [&](double v) {
+            Box pb(1);
+            pb[0] = Interval(v);
+            Interval fv;
+            t.eval(pb, &fv, w, 1);
+            return fv;
+        };
+        REQUIRE(f(m - r).lo() > 0.0);  // a sign change over the box: a root inside
+        REQUIRE(f(m + r).hi() < 0.0);
+        for (const bool hs : {false, true}) {
+            INFO("x0 at " << at << ", Hansen-Sengupta " << hs);
+            solve::Krawczyk kr(t, hs);
+            Box b(1);
+            b[0] = {m - r, m + r};
+            for (int it = 0; it < 5; ++it) {
+                const auto o = kr.step(b, w);
+                REQUIRE(o != solve::Krawczyk::Outcome::NoSolution);
+                // the root stays inside: f cannot be proved of one sign at both ends
+                REQUIRE(f(b[0].lo()).hi() >= 0.0);
+                REQUIRE(f(b[0].hi()).lo() <= 0.0);
+                if (o == solve::Krawczyk::Outcome::Unique) break;
+            }
+        }
+    }
+}

@@ -38,8 +38,9 @@ public:
     Outcome step(interval::Box& box, expr::Workspace& w);
     // The test alone on a given box (for inflation): K(box) ⊂ int(box).
     bool proves_unique(const interval::Box& box, expr::Workspace& w);
-    // The slope matrix S(X, m) of the last step (J(X) if proves_unique was called after it),
-    // row-major, and whether it was bounded.
+    // For the smear bisector: an enclosure of the slopes S(X, m) over the box of the last step or
+    // proves_unique (J(X) there on the path without quadratic terms), row-major, and whether it
+    // was bounded.
     const interval::Interval* last_jacobian();
     bool last_jacobian_valid() const { return jacobian_valid_; }
 
@@ -52,6 +53,7 @@ private:
     // The cheap exclusion tests before preconditioning: 0 ∉ f(m) + J_ (X - m), and with the
     // quadratic terms 0 ∉ f(m) + J(m) d + sum c_jl d_j d_l.
     bool excluded_first_order() const;
+    double radius_product(int j, int l) const;
     bool excluded_second_order() const;
     // M = I - C J_ and C f(m); then, with the quadratic terms, their part (krawczyk.cpp).
     void first_order(const double (&C)[interval::kMaxDim][interval::kMaxDim], bool point);
