@@ -48,7 +48,9 @@ std::optional<std::uint64_t> available_memory_bytes() {
 std::optional<std::uint64_t> heap_in_use_bytes() {
 #if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
     const struct mallinfo2 m = mallinfo2();
-    return static_cast<std::uint64_t>(m.uordblks) + static_cast<std::uint64_t>(m.hblkhd);
+    const std::uint64_t used = static_cast<std::uint64_t>(m.uordblks) + static_cast<std::uint64_t>(m.hblkhd);
+    if (used == 0) return std::nullopt;  // another allocator (a sanitizer's) answers for malloc
+    return used;
 #else
     return std::nullopt;
 #endif

@@ -30,6 +30,10 @@ TEST_CASE("this machine's memory and heap are read", "[io]") {
     REQUIRE(available);  // Linux
     CHECK(*available > 0);
     const auto heap = io::heap_in_use_bytes();
+#if defined(__SANITIZE_ADDRESS__)
+    CHECK_FALSE(heap);  // AddressSanitizer's allocator: glibc's counters read 0, so no figure
+    return;
+#endif
     REQUIRE(heap);
     std::vector<char> block(50'000'000, 1);
     const auto more = io::heap_in_use_bytes();

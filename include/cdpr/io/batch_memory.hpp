@@ -14,7 +14,8 @@ namespace cdpr::io {
 // (ulimit -v) less what the process maps; nothing where none can be read (not Linux).
 std::optional<std::uint64_t> available_memory_bytes();
 
-// The heap in use now (glibc's mallinfo2), in bytes; nothing where unknown.
+// The heap in use now (glibc's mallinfo2), in bytes; nothing where unknown (another C library, or
+// a sanitizer's allocator: the check is then skipped).
 std::optional<std::uint64_t> heap_in_use_bytes();
 
 // Why `instances` problems of `bytes_each` (measured on one instance), held by `copies` processes
