@@ -138,7 +138,6 @@ def figures(instances, title="", x=None, y=None, slices=6, slack=False):
                 missing[j, i] = False
                 if inst["status"] == "complete":
                     grid[j, i] = value(inst)
-            grid[np.isfinite(grid) & (grid == 0)] = 0.0  # below the first bound: "no equilibrium"
             ax.pcolormesh(_edges(xs), _edges(ys), np.ma.masked_invalid(grid), cmap=cmap, norm=norm,
                           edgecolors="white" if len(xs) * len(ys) <= 400 else "face", linewidth=0.3)
             if missing.any():  # a batch that is not a grid: no instance at these cells

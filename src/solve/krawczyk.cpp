@@ -125,8 +125,8 @@ bool Krawczyk::excluded_second_order() const {
     return false;
 }
 
-// From C and the enclosure in J_ (`point`: of J at a point, so thin): M = I - C J_ (M_mag_, M_diag_) and C f(m) (Cf_), in
-// midpoint-radius form with floating-point matrix products and a rigorous bound on their
+// From C and the enclosure in J_ (`point`: of J at a point, so thin): M = I - C J_ (M_mag_,
+// M_diag_) and C f(m) (Cf_), in midpoint-radius form with floating-point matrix products and a rigorous bound on their
 // rounding errors (Rump's method), which is several times cheaper than n^3 interval operations.
 // For a dot product of length n in round-to-nearest (any order, with or without FMA),
 // |fl(a.b) - a.b| <= g_n |a|.|b| with g_n = n u / (1 - n u), u = 2^-53, plus the underflow terms
@@ -160,28 +160,16 @@ void Krawczyk::first_order(const double (&C)[kMaxDim][kMaxDim], bool point) {
         // over j vectorises; |C| |Jm| <= row_sum_i col_max_j bounds the rounding term (it is
         // scaled by g ~ 2^-48, so its looseness does not matter).
         double P[kMaxDim], A[kMaxDim];
+        for (int j = 0; j < n; ++j) P[j] = C[i][0] * Jm[0][j];
+        for (int k = 1; k < n; ++k)
+            for (int j = 0; j < n; ++j) P[j] += C[i][k] * Jm[k][j];
         if (point) {
             // J's radii are rounding errors: A_j <= row_sum_i max_k Jr_kj, exact enough for n^2.
-            for (int j = 0; j < n; ++j) {
-                P[j] = C[i][0] * Jm[0][j];
-                A[j] = row_sum[i] * col_rad_max[j];
-            }
-            for (int k = 1; k < n; ++k) {
-                const double c = C[i][k];
-                for (int j = 0; j < n; ++j) P[j] += c * Jm[k][j];
-            }
+            for (int j = 0; j < n; ++j) A[j] = row_sum[i] * col_rad_max[j];
         } else {
-            for (int j = 0; j < n; ++j) {
-                P[j] = C[i][0] * Jm[0][j];
-                A[j] = Ca[i][0] * Jr[0][j];
-            }
-            for (int k = 1; k < n; ++k) {
-                const double c = C[i][k], ca = Ca[i][k];
-                for (int j = 0; j < n; ++j) {
-                    P[j] += c * Jm[k][j];
-                    A[j] += ca * Jr[k][j];
-                }
-            }
+            for (int j = 0; j < n; ++j) A[j] = Ca[i][0] * Jr[0][j];
+            for (int k = 1; k < n; ++k)
+                for (int j = 0; j < n; ++j) A[j] += Ca[i][k] * Jr[k][j];
         }
         for (int j = 0; j < n; ++j) {
             const double B = row_sum[i] * col_max[j];
@@ -308,11 +296,14 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
     // X - m lies in [-r_j, r_j] with r_j = mag(X_j - m_j) (m is the midpoint, so this loses
     // nothing but rounding).
     for (int j = 0; j < n; ++j) r_[j] = interval::up(std::max(m_[j] - box[j].lo(), box[j].hi() - m_[j]));
-    Box mbox(n);
-    for (int i = 0; i < n; ++i) mbox[i] = Interval(m_[i]);
+    auto centre = [&] {
+        Box mbox(n);
+        for (int i = 0; i < n; ++i) mbox[i] = Interval(m_[i]);
+        return mbox;
+    };
     if (quadratic_) {
         // f(m) and J(m): the quadratic terms carry the rest, exactly.
-        jacobian_valid_ = tape_->jacobian(mbox, fm_.data(), J_.data(), w, n);
+        jacobian_valid_ = tape_->jacobian(centre(), fm_.data(), J_.data(), w, n);
         if (!jacobian_valid_) return false;
         slopes_pending_ = true;
         if (excluded_second_order()) {
@@ -327,7 +318,7 @@ bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded
         } else {
             jacobian_valid_ = tape_->jacobian(box, fX_.data(), J_.data(), w, n);
             if (!jacobian_valid_) return false;
-            tape_->eval(mbox, fm_.data(), w, n);
+            tape_->eval(centre(), fm_.data(), w, n);
         }
         if (excluded_first_order()) {
             excluded = true;

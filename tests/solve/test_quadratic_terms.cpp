@@ -171,7 +171,6 @@ TEST_CASE("second-order steps never certify a box holding two roots of a quadrat
     const interval::ScopedFpState fp;
     std::mt19937 rng(23);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    int tried = 0;
     for (int trial = 0; trial < 3000; ++trial) {
         const int n = 2 + trial % 4;
         std::vector<double> p(n), q(n);
@@ -200,7 +199,6 @@ TEST_CASE("second-order steps never certify a box holding two roots of a quadrat
             const double lo = std::min(p[i], q[i]), hi = std::max(p[i], q[i]), margin = (hi - lo + 1e-3) * std::fabs(u(rng));
             b[i] = {lo - margin, hi + margin * std::fabs(u(rng))};
         }
-        ++tried;
         INFO("trial " << trial << " n " << n);
         CHECK_FALSE(k.proves_unique(b, w));
         for (int it = 0; it < 4; ++it) {
@@ -211,7 +209,6 @@ TEST_CASE("second-order steps never certify a box holding two roots of a quadrat
             REQUIRE(b.contains(q.data()));
         }
     }
-    CHECK(tried == 3000);
 }
 
 TEST_CASE("second-order steps keep a root where the radii's products underflow (flush-to-zero)", "[solve][ftz]") {
