@@ -48,7 +48,7 @@ endif()
 target_sources(cdpr_core PRIVATE
   io/config.cpp
   io/output_dir.cpp
-  io/batch_memory.cpp
+  io/problem_cache.cpp
   io/families_csv.cpp
   io/pending_csv.cpp
   io/run_report.cpp

@@ -35,7 +35,7 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 // One run: the search of every instance, then the report, with `stop` polled between chunks.
 struct Run {
     io::Config config;
-    std::vector<model::DgpProblem> problems;
+    std::optional<io::ProblemCache> problems;  // of `config`: built once the config is in place
     solve::BatchResult result;
     io::RunReport report;
 };
@@ -46,9 +46,8 @@ struct Run {
 // max_boxes counts per instance. max_time counts from the start of the call in both cases.
 solve::BatchResult search(const Run& run, int workers, const std::atomic<bool>& stop, Clock::time_point start) {
     const io::Config& config = run.config;
-    const std::size_t n = run.problems.size();
-    std::vector<const solve::System*> systems;
-    for (const model::DgpProblem& p : run.problems) systems.push_back(&p.system());
+    const io::ProblemCache& systems = *run.problems;
+    const std::size_t n = systems.size();
     auto control_from_now = [&] {
         solve::DriveControl control;
         control.limits = config.limits;
@@ -57,8 +56,7 @@ solve::BatchResult search(const Run& run, int workers, const std::atomic<bool>& 
         return control;
     };
     if (workers <= 1 || n == 1) {
-        std::vector<solve::DriveState> from;
-        for (const model::DgpProblem& p : run.problems) from.push_back({{p.canonical_domain()}, {}, {}});
+        std::vector<solve::DriveState> from(n, solve::DriveState::start());
         solve::SerialDriver driver(systems, config.options);
         return driver.run_batch(std::move(from), control_from_now());
     }
@@ -81,8 +79,9 @@ solve::BatchResult search(const Run& run, int workers, const std::atomic<bool>& 
                 started[k] = 1;
                 solve::DriveControl control = control_from_now();
                 control.interrupted = [&] { return stop.load() || failed.load(); };
-                solve::SerialDriver driver(*systems[k], config.options);
-                out.instances[k] = driver.run({{run.problems[k].canonical_domain()}, {}, {}}, control);
+                const std::shared_ptr<const solve::System> system = systems.system(k);
+                solve::SerialDriver driver(*system, config.options);
+                out.instances[k] = driver.run(solve::DriveState::start(), control);
             }
         } catch (...) {
             fail(std::current_exception());
@@ -98,7 +97,7 @@ solve::BatchResult search(const Run& run, int workers, const std::atomic<bool>& 
     if (failure) std::rethrow_exception(failure);
     for (std::size_t k = 0; k < n; ++k) {
         solve::DriveResult& r = out.instances[k];
-        if (!started[k]) r.pending = {run.problems[k].canonical_domain()}, r.stopped_by = solve::StopReason::Interrupted;
+        if (!started[k]) r.fresh = true, r.stopped_by = solve::StopReason::Interrupted;
         if (out.stopped_by == solve::StopReason::None) out.stopped_by = r.stopped_by;
     }
     out.solve_s = seconds_since(start);
@@ -111,7 +110,7 @@ void run_all(Run& run, int workers, const std::atomic<bool>& stop) {
     run.result = search(run, workers, stop, start);
     // max_boxes as in the search: for the whole batch on one thread, per instance on several
     // (its search's boxes and its own lift's).
-    const bool per_instance = workers > 1 && run.problems.size() > 1;
+    const bool per_instance = workers > 1 && run.problems->size() > 1;
     const std::uint64_t search_boxes = run.result.stats().boxes;
     const io::ReportStop stop_report = [&](std::size_t instance, std::uint64_t instance_boxes, std::uint64_t lift_boxes) {
         if (stop.load()) return solve::StopReason::Interrupted;
@@ -121,7 +120,7 @@ void run_all(Run& run, int workers, const std::atomic<bool>& stop) {
         if (boxes >= run.config.limits.max_boxes) return solve::StopReason::MaxBoxes;
         return solve::StopReason::None;
     };
-    run.report = io::report_run(run.config, run.problems, run.result, stop_report);
+    run.report = io::report_run(run.config, *run.problems, run.result, stop_report);
     run.report.summary.total_s = seconds_since(start);
 }
 
@@ -173,7 +172,7 @@ py::dict solve_config(const std::string& config_text, const std::string& name, i
     {
         const interval::ScopedFpState fp;  // the domain's enclosures, whatever the caller's state
         try {
-            run.problems = io::make_problems(run.config);
+            run.problems.emplace(run.config);
         } catch (const io::ConfigError& e) {
             throw py::value_error(e.what());
         }
@@ -185,7 +184,7 @@ py::dict solve_config(const std::string& config_text, const std::string& name, i
     std::vector<std::pair<std::string, std::string>> texts;
     {
         const interval::ScopedFpState fp;  // printf rounds in the current mode too
-        texts = io::output_files(run.config, run.problems, run.report, run.result);
+        texts = io::output_files(run.config, *run.problems, run.report, run.result);
         texts.emplace_back("summary.json", io::summary_text(run.report.summary));
     }
     py::dict files;

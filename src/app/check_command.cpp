@@ -66,8 +66,9 @@ int run_check(const CliArgs& args) {
         config.spec.formulation = *args.formulation;
         config.formulation_chosen_by = "--formulation";
     }
-    const std::vector<model::DgpProblem> problems = io::make_problems(config);
-    const model::DgpProblem& p = problems[0];
+    const io::ProblemCache problems(config);  // checks every instance
+    const std::shared_ptr<const model::DgpProblem> first = problems.problem(0);
+    const model::DgpProblem& p = *first;
     std::cout << args.config.string() << ": ok\n" << describe(config, p) << '\n'
               << "search domain (config frame; m, N): " << box_text(p.requested_domain(), 1.0) << '\n'
               << "searched box (canonical frame: origin A1, z along the load, A2 in the xz plane; m, N): "

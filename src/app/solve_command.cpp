@@ -100,15 +100,6 @@ const char* stop_name(solve::StopReason r) {
 }
 
 
-// How many ranks of the run share this machine's memory (each builds every problem of a batch).
-int ranks_on_this_machine(const boost::mpi::communicator& world) {
-    MPI_Comm local;
-    if (MPI_Comm_split_type(world, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &local) != MPI_SUCCESS) return world.size();
-    int n = world.size();
-    MPI_Comm_size(local, &n);
-    MPI_Comm_free(&local);
-    return n;
-}
 }  // namespace
 
 int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
@@ -121,7 +112,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     // soon as the search starts.
     install_interrupt_handlers();
     std::optional<io::Config> loaded;
-    std::vector<model::DgpProblem> problems;  // one per instance
+    std::optional<io::ProblemCache> problems;  // built on demand, per instance
     std::optional<io::OutputDir> out;
     fs::path shown_dir, checkpoint_path;
     std::vector<solve::DriveState> from;
@@ -133,14 +124,14 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
             loaded->spec.formulation = *args.formulation;
             loaded->formulation_chosen_by = "--formulation";
         }
-        problems = io::make_problems(*loaded, world ? ranks_on_this_machine(*world) : 1);
+        problems.emplace(*loaded);
         shown_dir = args.out ? *args.out : fs::path("results") / (loaded->name.empty() ? "run" : loaded->name);
         checkpoint_path = checkpoint_file(*loaded, shown_dir);
         if (master) {
             out.emplace(shown_dir);  // a bad --out fails now, not after the search
             if (args.resume) from = resumed_states(*args.resume, *loaded);
             else
-                for (const model::DgpProblem& p : problems) from.push_back({{p.canonical_domain()}, {}, {}});
+                from.assign(problems->size(), solve::DriveState::start());
         }
     } catch (const io::ConfigError& e) {
         status = kBadInput, error = e.what();
@@ -162,8 +153,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         return worst;
     }
     const io::Config& config = *loaded;
-    std::vector<const solve::System*> systems;
-    for (const model::DgpProblem& p : problems) systems.push_back(&p.system());
+    const io::ProblemCache& systems = *problems;
     parallel::MasterOptions parallel_options = config.parallel;
     if (args.bisections_per_job) parallel_options.bisections_per_job = *args.bisections_per_job;
     parallel_options.trace = parallel_options.trace || args.trace;
@@ -173,14 +163,14 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     }
 
     if (!args.quiet) {
-        std::cout << "cdpr-dgp: solving " << config.path.string() << ": " << describe(config, problems[0]);
+        std::cout << "cdpr-dgp: solving " << config.path.string() << ": " << describe(config, *problems->problem(0));
         if (ranks > 1)
             std::cout << "; " << ranks - 1 << " worker" << (ranks > 2 ? "s" : "") << ", "
                       << parallel_options.bisections_per_job << " bisections per job";
         std::cout << std::endl;
         if (args.resume) {
             std::size_t boxes = 0, found = 0;
-            for (const solve::DriveState& s : from) boxes += s.boxes.size(), found += s.solutions.size();
+            for (const solve::DriveState& s : from) boxes += s.fresh ? 1 : s.boxes.size(), found += s.solutions.size();
             std::cout << "cdpr-dgp: resuming from " << args.resume->string() << ": " << boxes << " boxes to search, "
                       << found << " solutions found before" << std::endl;
         }
@@ -234,7 +224,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
             last_report_s = t;
             progress.report_phase("lifting the " + std::string(model::to_string(config.spec.formulation)) +
                                       " solutions to R1: instance " + std::to_string(instance + 1) + " of " +
-                                      std::to_string(problems.size()) + " | boxes " + std::to_string(lift_boxes),
+                                      std::to_string(problems->size()) + " | boxes " + std::to_string(lift_boxes),
                                   t);
         }
         if (interrupt_signal() != 0) return solve::StopReason::Interrupted;
@@ -242,11 +232,12 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         if (search_boxes + lift_boxes >= config.limits.max_boxes) return solve::StopReason::MaxBoxes;
         return solve::StopReason::None;
     };
-    io::RunReport report = io::report_run(config, problems, result, stop_report);
+    io::RunReport report = io::report_run(config, *problems, result, stop_report);
     progress.finish();
     const bool report_stopped = report.report_stopped;
     const std::vector<std::vector<model::ReportedSolution>>& solutions = report.solutions;
-    const model::DgpProblem& first = problems[0];
+    const std::shared_ptr<const model::DgpProblem> first_problem = problems->problem(0);
+    const model::DgpProblem& first = *first_problem;
     report.summary.checkpoint_writes = summary.checkpoint_writes;
     report.summary.checkpoint_bytes = summary.checkpoint_bytes;
     report.summary.checkpoint_s = summary.checkpoint_s;
@@ -258,7 +249,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     summary.parallel = parallel_options;
     summary.master_s_per_job = distributed.master_s_per_job;
 
-    for (const auto& [name, text] : io::output_files(config, problems, report, result))
+    for (const auto& [name, text] : io::output_files(config, *problems, report, result))
         out->write(name, [&](std::ostream& o) { o << text; });
     if (parallel_options.trace && ranks > 1)
         out->write("trace.csv", [&](std::ostream& o) { io::write_trace_csv(o, distributed.trace); });

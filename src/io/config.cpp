@@ -26,7 +26,7 @@ const std::vector<std::string> kRobotKeys = {"base", "platform", "center_of_mass
 const std::vector<std::string> kCablesKeys = {"lengths", "batch"};
 const std::vector<std::string> kBatchKeys = {"lengths", "grid"};
 const std::vector<std::string> kGridKeys = {"rho1", "rho2", "rho3"};
-constexpr std::size_t kMaxInstances = 100000;  // each instance holds its own problem (~250 kB, batch_memory.hpp)
+constexpr std::size_t kMaxInstances = 100000;  // a batch holds each instance's state and results (~2.5 kB)
 const std::vector<std::string> kSearchKeys = {"tension_max", "domain", "slack_cables"};
 const std::vector<std::string> kSolverKeys = {"formulation",    "epsilon",       "shaving_delta",
                                               "shaving",        "bisector",      "max_time",

@@ -4,7 +4,6 @@
 #include <optional>
 #include <sstream>
 
-#include "cdpr/io/batch_memory.hpp"
 #include "cdpr/io/families_csv.hpp"
 #include "cdpr/io/pending_csv.hpp"
 #include "cdpr/io/provenance.hpp"
@@ -12,37 +11,6 @@
 #include "cdpr/io/solutions_csv.hpp"
 
 namespace cdpr::io {
-
-std::vector<model::DgpProblem> make_problems(const Config& config, int copies_here) {
-    std::vector<model::DgpProblem> out;
-    out.reserve(config.problem_count());
-    const std::size_t per_instance = config.problems_per_instance();
-    std::optional<std::uint64_t> heap_before;
-    for (std::size_t p = 0; p < config.problem_count(); ++p) {
-        const std::size_t k = p / per_instance;
-        // What the second instance takes (the first may set up shared state), against what this
-        // machine has: refuse now a batch that would be killed for memory later.
-        if (p == per_instance && config.lengths.size() > 2) heap_before = heap_in_use_bytes();
-        if (p == 2 * per_instance && heap_before) {
-            const std::optional<std::uint64_t> after = heap_in_use_bytes(), available = available_memory_bytes();
-            if (after && available && *after > *heap_before)
-                if (auto why = batch_memory_error(config.lengths.size(),
-                                                  *after - *heap_before + per_instance * sizeof(model::DgpProblem),
-                                                  copies_here, *available))
-                    throw ConfigError(config.locate(*why));
-        }
-        try {
-            out.emplace_back(config.sub_problem(p));
-        } catch (const std::invalid_argument& e) {
-            if (!config.batch) throw ConfigError(config.locate(e.what()));
-            const auto& l = config.lengths[k];
-            const std::string where = "cables.batch: instance " + std::to_string(k) + " (lengths " + shortest(l[0]) +
-                                      ", " + shortest(l[1]) + ", " + shortest(l[2]) + "): ";
-            throw ConfigError(config.locate(where + e.what()));
-        }
-    }
-    return out;
-}
 
 const char* status_name(solve::StopReason r) {
     return r == solve::StopReason::None ? "complete" : r == solve::StopReason::Interrupted ? "interrupted" : "incomplete";
@@ -84,7 +52,7 @@ const char* limit_name(solve::StopReason r) {
 
 }  // namespace
 
-RunReport report_run(const Config& config, const std::vector<model::DgpProblem>& problems, solve::BatchResult& result,
+RunReport report_run(const Config& config, const ProblemCache& problems, solve::BatchResult& result,
                      const ReportStop& stop) {
     RunReport out;
     RunSummary& summary = out.summary;
@@ -105,16 +73,20 @@ RunReport report_run(const Config& config, const std::vector<model::DgpProblem>&
         std::vector<model::ReportedSolution> reported;
         lifting = k;
         std::optional<std::vector<solve::Solution>> lifted;
+        // Built again if need be (a large batch keeps a few problems only); no solutions, no lift.
+        std::shared_ptr<const model::DgpProblem> problem;
+        if (!out.report_stopped && !r.solutions.empty()) problem = problems.problem(k);
         if (!out.report_stopped) {
             instance_boxes = 0;
-            lifted = search_complete ? problems[k].lift_until(r.solutions, config.options, stop_lift)
-                                     : problems[k].lift(r.solutions, config.options);
+            lifted = r.solutions.empty() ? std::vector<solve::Solution>{}
+                     : search_complete   ? problem->lift_until(r.solutions, config.options, stop_lift)
+                                         : problem->lift(r.solutions, config.options);
             out.report_stopped = !lifted;
             lift_boxes += instance_boxes;
         }
         for (std::size_t j = 0; !out.report_stopped && j < lifted->size(); ++j) {
             if (search_complete && stop_lift(0)) out.report_stopped = true;
-            else if (std::optional<model::ReportedSolution> rep = problems[k].report((*lifted)[j]))
+            else if (std::optional<model::ReportedSolution> rep = problem->report((*lifted)[j]))
                 reported.push_back(*rep);
         }
         if (out.report_stopped) {  // this search's solutions are not all reported
@@ -132,7 +104,7 @@ RunReport report_run(const Config& config, const std::vector<model::DgpProblem>&
             i.status = status_name(r.stopped_by);
         }
         i.boxes += r.stats.boxes;
-        i.pending_boxes += r.pending.size();
+        i.pending_boxes += r.pending_count();
         if (k % per != per - 1) continue;
         // The instance's last search: its solutions, border duplicates merged, counted.
         if (per > 1) merge_border_duplicates(all);
@@ -162,15 +134,15 @@ RunReport report_run(const Config& config, const std::vector<model::DgpProblem>&
         }
     }
     if (config.batch) summary.instances = instances;
-    const model::DgpProblem& first = problems[0];
+    const std::shared_ptr<const model::DgpProblem> first = problems.problem(0);
     summary.status = status_name(result.stopped_by);
     summary.stopped_in = out.report_stopped ? "report" : "search";
     summary.stopped_by = limit_name(result.stopped_by);
     summary.stats = result.stats();
     summary.solve_s = result.solve_s;
     summary.names.assign(model::kUnknownNames.begin(), model::kUnknownNames.end());
-    summary.searched_canonical = first.searched_domain();
-    summary.requested = first.requested_domain();
+    summary.searched_canonical = first->searched_domain();
+    summary.requested = first->requested_domain();
     summary.config = config.as_read;
     summary.formulation = model::to_string(config.spec.formulation);
     summary.formulation_chosen_by = config.formulation_chosen_by;
@@ -179,17 +151,19 @@ RunReport report_run(const Config& config, const std::vector<model::DgpProblem>&
 }
 
 std::vector<std::pair<std::string, std::string>> output_files(const Config& config,
-                                                              const std::vector<model::DgpProblem>& problems,
-                                                              const RunReport& report, const solve::BatchResult& result) {
+                                                              const ProblemCache& problems, const RunReport& report,
+                                                              const solve::BatchResult& result) {
     std::vector<std::pair<std::string, std::string>> files;
     auto add = [&](const char* name, const auto& body) {
         std::ostringstream o;
         body(o);
         files.emplace_back(name, o.str());
     };
-    const std::vector<std::string>& names = problems[0].system().names;
-    std::vector<std::vector<interval::Box>> pending;
-    for (const solve::DriveResult& r : result.instances) pending.push_back(r.pending);
+    const std::vector<std::string> names = problems.system(0)->names;
+    std::vector<std::vector<interval::Box>> pending;  // a search not begun: its whole domain
+    if (!result.complete())
+        for (std::size_t k = 0; k < result.instances.size(); ++k)
+            pending.push_back(result.instances[k].fresh ? std::vector{problems.domain(k)} : result.instances[k].pending);
     if (config.slack_cables) {
         if (config.batch) {
             add("solutions.csv", [&](std::ostream& o) { write_batch_solutions_csv(o, report.solutions, config.lengths); });
@@ -210,7 +184,7 @@ std::vector<std::pair<std::string, std::string>> output_files(const Config& conf
     } else {
         add("solutions.csv", [&](std::ostream& o) { write_solutions_csv(o, report.solutions[0]); });
         if (!result.complete())
-            add("pending.csv", [&](std::ostream& o) { write_pending_csv(o, names, result.instances[0].pending); });
+            add("pending.csv", [&](std::ostream& o) { write_pending_csv(o, names, pending[0]); });
     }
     return files;
 }

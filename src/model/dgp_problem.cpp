@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <tuple>
 
 #include "cdpr/interval/fp_state.hpp"
 #include "cdpr/interval/tight_ops.hpp"
@@ -103,48 +104,73 @@ private:
 
 }  // namespace
 
+namespace {
+
+// The requested box (input frame) and the canonical one (12 unknowns) of a problem; throws on an
+// empty one. Cheap: no equations are built.
+std::pair<Box, Box> problem_boxes(const ProblemSpec& spec, const CanonicalFrame& frame, const CanonicalRobot& robot) {
+    const interval::ScopedFpState fp;  // the domain's enclosures below
+    const Instance& in = spec.instance;
+    // No cap by default: the tensions are searched in [0, +inf) (tension_filter.hpp bounds them
+    // from the pose where it can).
+    const double tension_max = spec.tension_max.value_or(std::numeric_limits<double>::infinity());
+    if (spec.tension_max && (!(*spec.tension_max > 0.0) || !std::isfinite(*spec.tension_max)))
+        throw std::invalid_argument("search.tension_max must be a finite number > 0");
+    Box requested(kUnknowns), canonical(kUnknowns);
+    for (int i = 0; i < 3; ++i) {
+        std::array<Interval, 3> asked = sphere_box(in.robot.base[i], in.lengths[i]);
+        for (int k = 0; k < 3; ++k)
+            if (spec.domain[3 * i + k]) asked[k] = *spec.domain[3 * i + k];
+        const std::array<Interval, 3> around = frame.box_to_canonical(asked);
+        const std::array<Interval, 3> sphere = sphere_box(robot.a[i], in.lengths[i]);
+        for (int k = 0; k < 3; ++k) {
+            requested[3 * i + k] = asked[k];
+            canonical[3 * i + k] = interval::intersect(sphere[k], around[k]);
+        }
+    }
+    // The canonical tensions are in units of |load| (canonical_robot.hpp).
+    const double Q = robot.load_newtons;
+    for (int i = 9; i < 12; ++i) {
+        requested[i] = spec.domain[i].value_or(Interval(0.0, tension_max));
+        canonical[i] = {interval::tight_div(requested[i].lo(), Q).lo(), interval::tight_div(requested[i].hi(), Q).hi()};
+    }
+    const int slack = spec.slack_cable;
+    if (slack < -1 || slack > 2) throw std::invalid_argument("the slack cable must be 1, 2 or 3");
+    if (slack >= 0)  // its slot: s = rho^2 - |b - a|^2 in [0, rho^2] (m^2, no load units)
+        requested[9 + slack] = canonical[9 + slack] = Interval(0.0, robot.exact.rho2[slack].hi());
+    for (int i = 0; i < kUnknowns; ++i)
+        if (requested[i].is_empty() || canonical[i].is_empty())
+            throw std::invalid_argument(std::string("search.domain.") + kUnknownNames[i] +
+                                        ": the bounds leave nothing to search (lower > upper, or outside the reach of the cable)");
+    return {requested, canonical};
+}
+
+// The box the problem's system searches: R1's 12 unknowns, or the 9 pose unknowns of R2 and R3.
+Box searched_box(const ProblemSpec& spec, const Box& canonical) {
+    if (spec.formulation == Formulation::R1 || spec.slack_cable >= 0) return canonical;
+    Box pose(9);
+    for (int i = 0; i < 9; ++i) pose[i] = canonical[i];
+    return pose;
+}
+
+}  // namespace
+
+Box DgpProblem::start_box(const ProblemSpec& spec) {
+    const CanonicalFrame frame(validated(spec.instance).robot);
+    return searched_box(spec, problem_boxes(spec, frame, CanonicalRobot::from(spec.instance, frame)).second);
+}
+
 DgpProblem::DgpProblem(const ProblemSpec& spec)
     : spec_(spec),
       frame_(validated(spec.instance).robot),
       robot_(CanonicalRobot::from(spec.instance, frame_)),
       check_(spec.instance, spec.slack_cable) {
-    const interval::ScopedFpState fp;  // the domain's enclosures below
-    const Instance& in = spec.instance;
-    // No cap by default: the tensions are searched in [0, +inf) (tension_filter.hpp bounds them
-    // from the pose where it can).
+    const interval::ScopedFpState fp;
     tension_max_ = spec.tension_max.value_or(std::numeric_limits<double>::infinity());
-    if (spec.tension_max && (!(*spec.tension_max > 0.0) || !std::isfinite(*spec.tension_max)))
-        throw std::invalid_argument("search.tension_max must be a finite number > 0");
-
-    requested_ = Box(kUnknowns);
-    Box canonical(kUnknowns);
-    for (int i = 0; i < 3; ++i) {
-        std::array<Interval, 3> asked = sphere_box(in.robot.base[i], in.lengths[i]);
-        for (int k = 0; k < 3; ++k)
-            if (spec.domain[3 * i + k]) asked[k] = *spec.domain[3 * i + k];
-        const std::array<Interval, 3> around = frame_.box_to_canonical(asked);
-        const std::array<Interval, 3> sphere = sphere_box(robot_.a[i], in.lengths[i]);
-        for (int k = 0; k < 3; ++k) {
-            requested_[3 * i + k] = asked[k];
-            canonical[3 * i + k] = interval::intersect(sphere[k], around[k]);
-        }
-    }
-    // The canonical tensions are in units of |load| (canonical_robot.hpp).
-    const double Q = robot_.load_newtons;
-    for (int i = 9; i < 12; ++i) {
-        requested_[i] = spec.domain[i].value_or(Interval(0.0, tension_max_));
-        canonical[i] = {interval::tight_div(requested_[i].lo(), Q).lo(), interval::tight_div(requested_[i].hi(), Q).hi()};
-    }
+    Box canonical;
+    std::tie(requested_, canonical) = problem_boxes(spec, frame_, robot_);
     const int slack = spec.slack_cable;
-    if (slack < -1 || slack > 2) throw std::invalid_argument("the slack cable must be 1, 2 or 3");
-    if (slack >= 0) {  // its slot: s = rho^2 - |b - a|^2 in [0, rho^2] (m^2, no load units)
-        requested_[9 + slack] = canonical[9 + slack] = Interval(0.0, robot_.exact.rho2[slack].hi());
-        spec_.formulation = Formulation::R1;
-    }
-    for (int i = 0; i < kUnknowns; ++i)
-        if (requested_[i].is_empty() || canonical[i].is_empty())
-            throw std::invalid_argument(std::string("search.domain.") + kUnknownNames[i] +
-                                        ": the bounds leave nothing to search (lower > upper, or outside the reach of the cable)");
+    if (slack >= 0) spec_.formulation = Formulation::R1;
     r1_ = build_r1(robot_, canonical, false, slack);
     const std::array<double, 3> cap{canonical[9].hi(), canonical[10].hi(), canonical[11].hi()};
     if (slack >= 0) {
@@ -173,9 +199,7 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
         system_.box_filter = r1_.box_filter;
     } else {
         // The pose unknowns only; the tensions enter through the filter, over the same range as R1's.
-        Box pose(9);
-        for (int i = 0; i < 9; ++i) pose[i] = canonical[i];
-        system_ = build_system(f, robot_, pose, spec.redundant_equations, spec.r2_tensions);
+        system_ = build_system(f, robot_, searched_box(spec_, canonical), spec.redundant_equations, spec.r2_tensions);
         system_.box_filter = PoseBoxFilter(robot_, {canonical[9], canonical[10], canonical[11]}, spec.pose_filter);
     }
     const std::vector<std::string>& hc4 =

@@ -30,7 +30,7 @@ struct Item {
 
 }  // namespace
 
-ParallelResult run_master(const mpi::communicator& comm, const std::vector<const solve::System*>& systems,
+ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSource& systems,
                           const solve::SearchOptions& options, const MasterOptions& master,
                           std::vector<solve::DriveState> starts, const solve::DriveControl& control) {
     using solve::StopReason;
@@ -48,18 +48,30 @@ ParallelResult run_master(const mpi::communicator& comm, const std::vector<const
     std::vector<solve::SearchStats> stats(n);
     std::uint64_t boxes_before = 0, boxes_done = 0;
     std::vector<Item> list;  // a stack: back() is next; the first instance's first box on top
+    std::deque<std::uint32_t> fresh;  // instances not begun, in order (front = next)
     for (std::size_t k = n; k-- > 0;) {
         found[k].add(starts[k].solutions);
         stats[k] = starts[k].stats;
         boxes_before += stats[k].boxes;
+        if (starts[k].fresh) fresh.push_front(static_cast<std::uint32_t>(k));
         for (auto it = starts[k].boxes.rbegin(); it != starts[k].boxes.rend(); ++it)
             list.push_back({static_cast<std::uint32_t>(k), *it});
     }
+    starts.clear();
+    // Begins fresh instances (the whole domain on top of the list) while the list holds fewer
+    // than `boxes` boxes.
+    auto begin_fresh = [&](std::size_t boxes) {
+        while (list.size() < boxes && !fresh.empty()) {
+            list.push_back({fresh.front(), systems.domain(fresh.front())});
+            fresh.pop_front();
+        }
+    };
     std::map<std::uint64_t, Item> in_flight_items;        // job id -> its box, for checkpoints
     std::map<std::uint64_t, JobRecord> in_flight_records;  // job id -> its trace so far
     auto states = [&] {
         std::vector<solve::DriveState> s(n);
         for (std::size_t k = 0; k < n; ++k) s[k].solutions = found[k].sorted(), s[k].stats = stats[k];
+        for (const std::uint32_t k : fresh) s[k].fresh = true;
         for (const auto& [id, item] : in_flight_items) s[item.instance].boxes.push_back(item.box);
         for (auto it = list.rbegin(); it != list.rend(); ++it) s[it->instance].boxes.push_back(it->box);
         return s;
@@ -77,14 +89,18 @@ ParallelResult run_master(const mpi::communicator& comm, const std::vector<const
     // never get there: the master then searched the whole tree alone.) At most `wanted`
     // bisections: a tree too thin to hold that many boxes soon is left to the short-job rule
     // below rather than searched by the master.
-    std::vector<std::unique_ptr<solve::Search>> searches(n);
     const std::size_t wanted = static_cast<std::size_t>(workers) * master.boxes_per_worker;
+    begin_fresh(wanted);
+    std::map<std::uint32_t, std::pair<std::shared_ptr<const solve::System>, std::unique_ptr<solve::Search>>> searches;
     std::deque<Item> queue(list.rbegin(), list.rend());  // front = oldest
     for (std::size_t budget = wanted; !queue.empty() && queue.size() < wanted && budget > 0 && !interrupted(); --budget) {
         const Item item = queue.front();
         queue.pop_front();
-        std::unique_ptr<solve::Search>& search = searches[item.instance];
-        if (!search) search = std::make_unique<solve::Search>(*systems[item.instance], options);
+        auto& [system, search] = searches[item.instance];
+        if (!search) {
+            system = systems.system(item.instance);
+            search = std::make_unique<solve::Search>(*system, options);
+        }
         solve::SearchResult r = search->run(item.box, 1);
         me.boxes += r.stats.boxes;
         boxes_done += r.stats.boxes;
@@ -93,7 +109,16 @@ ParallelResult run_master(const mpi::communicator& comm, const std::vector<const
         for (const auto& b : r.residual) queue.push_back({item.instance, b});
     }
     list.assign(queue.rbegin(), queue.rend());
+    searches.clear();
+    // The domains of the instances with boxes out, for the share of the volume left.
+    std::map<std::uint32_t, interval::Box> domains;
+    auto domain_of = [&](std::uint32_t k) -> const interval::Box& {
+        auto it = domains.find(k);
+        if (it == domains.end()) it = domains.emplace(k, systems.domain(k)).first;
+        return it->second;
+    };
 
+    const std::size_t enough = 2 * static_cast<std::size_t>(workers) * static_cast<std::size_t>(master.jobs_in_flight);
     std::vector<int> in_flight(comm.size(), 0);
     int total_in_flight = 0;
     std::uint64_t next_id = 0;
@@ -121,7 +146,9 @@ ParallelResult run_master(const mpi::communicator& comm, const std::vector<const
         }
         // Feed every worker up to its quota, taking boxes depth first.
         for (int w = 1; w <= workers && stopped_by == StopReason::None; ++w) {
-            while (in_flight[w] < master.jobs_in_flight && !list.empty()) {
+            while (in_flight[w] < master.jobs_in_flight) {
+                begin_fresh(enough);
+                if (list.empty()) break;
                 // A short list starves the workers: then send short jobs, whose residual boxes
                 // come back soon and refill it.
                 const bool short_list = list.size() < static_cast<std::size_t>(workers * master.jobs_in_flight);
@@ -183,13 +210,14 @@ ParallelResult run_master(const mpi::communicator& comm, const std::vector<const
 
         if (control.on_progress && seconds_since(t0) >= next_report) {
             next_report = seconds_since(t0) + control.progress_interval_s;
-            solve::Progress p{boxes_before + boxes_done, list.size(), solutions_so_far(), seconds_since(t0)};
+            solve::Progress p{boxes_before + boxes_done, list.size() + fresh.size(), solutions_so_far(), seconds_since(t0)};
             p.busy_workers = 0;
             for (int w = 1; w <= workers; ++w) p.busy_workers += in_flight[w] > 0;
             double left = 0.0;  // the list and the jobs out, each instance's domain counting 1
-            for (const Item& i : list) left += solve::volume_share(systems[i.instance]->domain, i.box);
-            for (const auto& [id, i] : in_flight_items) left += solve::volume_share(systems[i.instance]->domain, i.box);
-            p.volume_left = left / static_cast<double>(systems.size());
+            domains.clear();  // only those of boxes out now are kept
+            for (const Item& i : list) left += solve::volume_share(domain_of(i.instance), i.box);
+            for (const auto& [id, i] : in_flight_items) left += solve::volume_share(domain_of(i.instance), i.box);
+            p.volume_left = (left + static_cast<double>(fresh.size())) / static_cast<double>(n);
             control.on_progress(p);
         }
         if (control.on_checkpoint && stopped_by == StopReason::None && seconds_since(t0) >= next_checkpoint) {
@@ -210,15 +238,16 @@ ParallelResult run_master(const mpi::communicator& comm, const std::vector<const
     }
     me.cpu_s = process_cpu_seconds() - cpu_at_start;
     solve::BatchResult& batch = out.batch;
-    batch.stopped_by = list.empty() ? StopReason::None : stopped_by;  // what was out may have finished it
+    batch.stopped_by = list.empty() && fresh.empty() ? StopReason::None : stopped_by;  // what was out may have finished it
     batch.solve_s = seconds_since(t0);
     const std::vector<solve::DriveState> final_states = states();
     for (std::size_t k = 0; k < n; ++k) {
         solve::DriveResult r;
         r.solutions = final_states[k].solutions;
         r.pending = final_states[k].boxes;
+        r.fresh = final_states[k].fresh;
         r.stats = stats[k];
-        r.stopped_by = r.pending.empty() ? StopReason::None : batch.stopped_by;
+        r.stopped_by = r.pending_count() == 0 ? StopReason::None : batch.stopped_by;
         r.solve_s = batch.solve_s;
         batch.instances.push_back(std::move(r));
     }

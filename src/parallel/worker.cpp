@@ -1,7 +1,9 @@
 #include "cdpr/parallel/worker.hpp"
 
 #include <boost/mpi/packed_oarchive.hpp>
+#include <algorithm>
 #include <chrono>
+#include <deque>
 #include <memory>
 
 #include "cdpr/parallel/message_wait.hpp"
@@ -36,11 +38,18 @@ solve::SearchResult run_job(const mpi::communicator& comm, solve::Search& search
     return out;
 }
 
+// The Search of an instance, with the system it searches.
+struct InstanceSearch {
+    std::uint32_t instance = 0;
+    std::shared_ptr<const solve::System> system;
+    std::unique_ptr<solve::Search> search;
+};
+
 }  // namespace
 
-void run_worker(const mpi::communicator& comm, const std::vector<const solve::System*>& systems,
+void run_worker(const mpi::communicator& comm, const solve::SystemSource& systems,
                 const solve::SearchOptions& options) {
-    std::vector<std::unique_ptr<solve::Search>> searches(systems.size());
+    std::deque<InstanceSearch> searches;  // front = used last
     RankStats me;
     me.rank = comm.rank();
     const double cpu_at_start = process_cpu_seconds();
@@ -60,9 +69,17 @@ void run_worker(const mpi::communicator& comm, const std::vector<const solve::Sy
         Job job;
         comm.recv(0, kJob, job);
         const auto busy_from = Clock::now();
-        std::unique_ptr<solve::Search>& search = searches.at(job.instance);
-        if (!search) search = std::make_unique<solve::Search>(*systems[job.instance], options);
-        solve::SearchResult r = run_job(comm, *search, job);
+        auto it = std::find_if(searches.begin(), searches.end(),
+                               [&](const InstanceSearch& s) { return s.instance == job.instance; });
+        if (it == searches.end()) {
+            if (searches.size() >= kKeptSearches) searches.pop_back();
+            InstanceSearch made{job.instance, systems.system(job.instance), nullptr};
+            made.search = std::make_unique<solve::Search>(*made.system, options);
+            searches.push_front(std::move(made));
+        } else if (it != searches.begin()) {
+            std::rotate(searches.begin(), it, it + 1);
+        }
+        solve::SearchResult r = run_job(comm, *searches.front().search, job);
         Result result{job.id, job.instance, std::move(r.residual), std::move(r.solutions), r.stats, 0.0};
         result.busy_s = std::chrono::duration<double>(Clock::now() - busy_from).count();
         me.busy_s += result.busy_s;

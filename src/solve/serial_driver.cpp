@@ -8,12 +8,10 @@
 namespace cdpr::solve {
 
 SerialDriver::SerialDriver(std::vector<const System*> systems, const SearchOptions& options)
-    : systems_(std::move(systems)) {
-    for (const System* s : systems_) searches_.push_back(std::make_unique<Search>(*s, options));
-}
+    : owned_(std::make_unique<SystemList>(std::move(systems))), systems_(owned_.get()), options_(options) {}
 
 DriveResult SerialDriver::run(DriveState start, const DriveControl& control, std::uint64_t bisections_per_chunk) {
-    std::vector<DriveState> starts(systems_.size());
+    std::vector<DriveState> starts(systems_->size());
     starts[0] = std::move(start);
     BatchResult r = run_batch(std::move(starts), control, bisections_per_chunk);
     return std::move(r.instances[0]);
@@ -31,11 +29,24 @@ BatchResult SerialDriver::run_batch(std::vector<DriveState> starts, const DriveC
     out.instances.resize(starts.size());
     std::uint64_t boxes_before = 0, boxes_done = 0;
     std::size_t solutions_finished = 0;  // of the instances done
-    for (const DriveState& s : starts) boxes_before += s.stats.boxes;
+    std::size_t later_boxes = 0;         // of the instances after the one searched
+    for (const DriveState& s : starts) boxes_before += s.stats.boxes, later_boxes += s.fresh ? 1 : s.boxes.size();
+    // The share of the domains' volume left in the instances after k (each domain counting 1):
+    // summed once per progress line, a fresh instance counting 1 without its domain.
+    auto later_volume = [&](std::size_t k) {
+        double left = 0.0;
+        for (std::size_t j = k + 1; j < starts.size(); ++j) {
+            if (starts[j].fresh) left += 1.0;
+            else if (!starts[j].boxes.empty()) {
+                const interval::Box domain = systems_->domain(j);
+                for (const interval::Box& b : starts[j].boxes) left += volume_share(domain, b);
+            }
+        }
+        return left;
+    };
     for (std::size_t k = 0; k < starts.size(); ++k) {
         DriveResult& r = out.instances[k];
-        std::size_t later_boxes = 0;
-        for (std::size_t j = k + 1; j < starts.size(); ++j) later_boxes += starts[j].boxes.size();
+        later_boxes -= starts[k].fresh ? 1 : starts[k].boxes.size();
         r.stats = starts[k].stats;
         SolutionSet found;
         found.add(starts[k].solutions);
@@ -43,22 +54,32 @@ BatchResult SerialDriver::run_batch(std::vector<DriveState> starts, const DriveC
         // top in order.
         std::vector<interval::Box> boxes = std::move(starts[k].boxes);
         std::reverse(boxes.begin(), boxes.end());
+        bool fresh = starts[k].fresh;
         auto states = [&] {
             std::vector<DriveState> all;
             for (std::size_t j = 0; j < k; ++j) all.push_back(out.instances[j].state());
-            all.push_back({{boxes.rbegin(), boxes.rend()}, found.sorted(), r.stats});
+            all.push_back({{boxes.rbegin(), boxes.rend()}, found.sorted(), r.stats, fresh});
             for (std::size_t j = k + 1; j < starts.size(); ++j) all.push_back(starts[j]);
             return all;
         };
-        while (!boxes.empty() && out.stopped_by == StopReason::None) {
+        std::shared_ptr<const System> system;  // taken when the first box is searched
+        std::unique_ptr<Search> search;
+        interval::Box domain;
+        while ((fresh || !boxes.empty()) && out.stopped_by == StopReason::None) {
             if (control.interrupted && control.interrupted()) out.stopped_by = StopReason::Interrupted;
             else if (elapsed() >= control.limits.max_time_s) out.stopped_by = StopReason::MaxTime;
             else if (boxes_done >= control.limits.max_boxes) out.stopped_by = StopReason::MaxBoxes;
             if (out.stopped_by != StopReason::None) break;
+            if (!search) {
+                system = systems_->system(k);
+                search = std::make_unique<Search>(*system, options_);
+                domain = system->domain;
+            }
+            if (fresh) boxes.push_back(domain), fresh = false;
             const interval::Box box = boxes.back();
             boxes.pop_back();
             if (found.covers(box)) continue;
-            SearchResult sr = searches_[k]->run(box, bisections_per_chunk);
+            SearchResult sr = search->run(box, bisections_per_chunk);
             r.stats += sr.stats;
             boxes_done += sr.stats.boxes;
             found.add(sr.solutions);
@@ -66,10 +87,8 @@ BatchResult SerialDriver::run_batch(std::vector<DriveState> starts, const DriveC
             if (control.on_progress && elapsed() >= next_report) {
                 next_report = elapsed() + control.progress_interval_s;
                 Progress p{boxes_before + boxes_done, boxes.size() + later_boxes, solutions_finished + found.size(), elapsed()};
-                double left = 0.0;  // over all instances, each domain counting 1
-                for (const interval::Box& b : boxes) left += volume_share(systems_[k]->domain, b);
-                for (std::size_t j = k + 1; j < starts.size(); ++j)
-                    for (const interval::Box& b : starts[j].boxes) left += volume_share(systems_[j]->domain, b);
+                double left = later_volume(k);
+                for (const interval::Box& b : boxes) left += volume_share(domain, b);
                 p.volume_left = left / static_cast<double>(starts.size());
                 control.on_progress(p);
             }
@@ -80,12 +99,14 @@ BatchResult SerialDriver::run_batch(std::vector<DriveState> starts, const DriveC
         }
         r.solutions = found.sorted();
         r.pending.assign(boxes.rbegin(), boxes.rend());
-        r.stopped_by = r.pending.empty() ? StopReason::None : out.stopped_by;
+        r.fresh = fresh;
+        r.stopped_by = r.pending_count() == 0 ? StopReason::None : out.stopped_by;
         solutions_finished += r.solutions.size();
         if (out.stopped_by != StopReason::None) {  // the instances not reached keep their start
             for (std::size_t j = k + 1; j < starts.size(); ++j) {
-                out.instances[j] = {starts[j].solutions, starts[j].boxes, starts[j].stats, StopReason::None, 0.0};
-                if (!starts[j].boxes.empty()) out.instances[j].stopped_by = out.stopped_by;
+                DriveResult& later = out.instances[j];
+                later = {starts[j].solutions, starts[j].boxes, starts[j].stats, StopReason::None, 0.0, starts[j].fresh};
+                if (later.pending_count() > 0) later.stopped_by = out.stopped_by;
             }
             break;
         }

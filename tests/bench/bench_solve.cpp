@@ -33,15 +33,12 @@ int main(int argc, char** argv) try {
                 "certified", "verified", "report_ms");
     for (const std::string& path : configs) {
         const io::Config cfg = io::load_config(path);
-        const std::vector<model::DgpProblem> problems = io::make_problems(cfg);  // as the binary solves them
-        std::vector<const solve::System*> systems;
-        for (const model::DgpProblem& p : problems) systems.push_back(&p.system());
+        const io::ProblemCache problems(cfg);  // as the binary solves them
         std::vector<double> times;
         solve::BatchResult last;
         for (int r = 0; r < repeat; ++r) {
-            solve::SerialDriver driver(systems, cfg.options);
-            std::vector<solve::DriveState> starts;
-            for (const model::DgpProblem& p : problems) starts.push_back({{p.canonical_domain()}, {}, {}});
+            solve::SerialDriver driver(problems, cfg.options);
+            std::vector<solve::DriveState> starts(problems.size(), solve::DriveState::start());
             const auto t0 = std::chrono::steady_clock::now();
             last = driver.run_batch(std::move(starts));
             times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

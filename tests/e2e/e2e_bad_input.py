@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""End-to-end: bad input (a batch too large for the memory it may use included) exits 2 with one
+"""End-to-end: bad input exits 2 with one
 line `cdpr-dgp: error: ...` on stderr and creates no output folder; --help, --version and check on
 a good config exit 0.
 
@@ -78,20 +78,6 @@ def main():
         expect_error(binary, cwd, [], "no command given")
         expect_error(binary, cwd, ["solve", example, "--formulation", "R4"], "--formulation needs R1, R2 or R3 (r1, r2, r3 also do), got 'R4'")
         expect_error(binary, cwd, ["check", "r3_names.yaml"], "unknown equation '15' for formulation R1")
-        # A batch too large for the memory the process may use (here an address-space limit of
-        # 3 GB, as ulimit -v or a batch job's cgroup sets one) is refused at once, with its figures.
-        # (Not under AddressSanitizer: it needs terabytes of address space, and its allocator
-        # leaves the heap unmeasured, so the check is skipped there.)
-        sanitized = "libasan" in subprocess.run(["ldd", binary], capture_output=True, text=True).stdout
-        if sanitized:
-            print("the memory check is not exercised under AddressSanitizer")
-        else:
-            write("huge.yaml", good.replace("  lengths: [7.5, 10.0, 9.5]",
-                                            "  batch:\n    grid: {rho1: [7, 8, 100], rho2: [10, 10, 1], rho3: [9, 10, 200]}"))
-            for command in ("check", "solve"):
-                expect_error(binary, cwd, [command, "huge.yaml"], "cables.batch: 20000 instances need about",
-                             address_space=3 << 30)
-            os.remove(os.path.join(cwd, "huge.yaml"))
         with open(os.path.join(cwd, "precious", "notes.txt"), encoding="utf-8") as f:
             if f.read() != "keep me\n":
                 failures.append("--out precious changed the folder")

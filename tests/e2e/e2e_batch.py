@@ -2,13 +2,17 @@
 """End-to-end: a batch of instances (cables.batch) gives, for each instance, the solutions of
 solving that instance alone: serially, under mpirun (3 ranks: the master's list mixes the
 instances' boxes), and when a max_boxes limit stops the batch part-way and --resume finishes it.
-Also checks instances.csv and summary.json's instances section.
+Also checks instances.csv and summary.json's instances section, and that a batch of 20,000
+instances is checked and started within a 3 GB address space (problems are built when searched,
+not all up front), every instance not reached pending with its whole domain.
 
 Usage: e2e_batch.py CDPR_DGP MPIRUN_CDPR SOURCE_DIR
 """
 import csv
 import json
 import os
+import resource
+import subprocess
 import sys
 import tempfile
 
@@ -79,7 +83,40 @@ def main():
                 failures.append(f"limited batch: no instance incomplete: {statuses}")
             if solve([launcher, "-np", "3"], "batch.yaml", "resumed", ["--resume", "limited.checkpoint"]):
                 check_batch("resumed", "limited batch resumed by mpirun -np 3")
+        large_batch(binary, launcher, env, base.replace(single_line, "  batch:\n    grid: {rho1: [7, 8, 100], rho2: [10, 10, 1],"
+                                                        " rho3: [9, 10, 200]}") + "  max_boxes: 3000\n", cwd, failures)
     finish(failures)
+
+
+def large_batch(binary, launcher, env, text, cwd, failures):
+    """20,000 instances: 4 GB of problems if all were built (~200 kB each); here none is built but
+    the ones searched, so check and a solve stopped by max_boxes fit in 3 GB of address space."""
+    with open(os.path.join(cwd, "large.yaml"), "w", encoding="utf-8") as f:
+        f.write(text)
+    sanitized = "libasan" in subprocess.run(["ldd", binary], capture_output=True, text=True).stdout
+    # AddressSanitizer needs terabytes of address space: no limit there.
+    limit = None if sanitized else (lambda: resource.setrlimit(resource.RLIMIT_AS, (3 << 30, 3 << 30)))
+    runs = [([binary, "check", "large.yaml"], 0, limit), ([binary, "solve", "large.yaml", "--out", "large", "--quiet"], 3, limit),
+            ([launcher, "-np", "3", "solve", "large.yaml", "--out", "large3", "--quiet"], 3, None)]
+    for cmd, expect, preexec in runs:
+        r = subprocess.run(cmd, capture_output=True, text=True, cwd=cwd, env=env, timeout=TIMEOUT_S, preexec_fn=preexec)
+        if r.returncode != expect:
+            failures.append(f"large batch: {' '.join(cmd[-5:])}: exit status {r.returncode}, expected {expect}: {r.stderr!r}")
+    for out in ("large", "large3"):
+        try:
+            with open(os.path.join(cwd, out, "instances.csv"), newline="", encoding="utf-8") as f:
+                rows = list(csv.DictReader(f))
+            with open(os.path.join(cwd, out, "pending.csv"), newline="", encoding="utf-8") as f:
+                pending = {r["instance"] for r in csv.DictReader(f)}
+        except OSError as e:
+            failures.append(f"large batch {out}: {e}")
+            continue
+        unreached = [r for r in rows if r["boxes"] == "0"]
+        if (len(rows) != 20000 or len(unreached) < 19000 or any(r["status"] != "incomplete" or r["pending_boxes"] != "1"
+                                                                 for r in unreached)
+                or not {r["instance"] for r in unreached} <= pending):
+            failures.append(f"large batch {out}: {len(rows)} rows, {len(unreached)} not reached, first {rows[:1]}")
+        print(f"  large batch {out}: {len(rows)} instances, {len(unreached)} not reached, each pending with one box")
 
 
 if __name__ == "__main__":

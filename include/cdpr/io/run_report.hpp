@@ -10,17 +10,13 @@
 #include <vector>
 
 #include "cdpr/io/config.hpp"
+#include "cdpr/io/problem_cache.hpp"
 #include "cdpr/io/summary_json.hpp"
 #include "cdpr/model/dgp_problem.hpp"
 #include "cdpr/model/one_taut_families.hpp"
 #include "cdpr/solve/drive_control.hpp"
 
 namespace cdpr::io {
-
-// The problems of a config (Config::sub_problem: one per instance, or four with slack cables);
-// DgpProblem's std::invalid_argument becomes a located ConfigError, and so does a batch too large
-// for this machine's memory when `copies_here` processes build it (batch_memory.hpp).
-std::vector<model::DgpProblem> make_problems(const Config& config, int copies_here = 1);
 
 // Polled during the report phase of a complete search: the instance being lifted, its lift's
 // boxes so far and the lift's boxes so far of all instances; returns why to stop
@@ -42,14 +38,14 @@ struct RunReport {
 // After a complete search the lift and the report obey `stop` (may be empty: never stops); when
 // it stops, the instances not fully reported get its reason and no solutions. After a stopped
 // search the solutions found so far are reported in full (their lift is not stoppable).
-RunReport report_run(const Config& config, const std::vector<model::DgpProblem>& problems, solve::BatchResult& result,
+RunReport report_run(const Config& config, const ProblemCache& problems, solve::BatchResult& result,
                      const ReportStop& stop);
 
 // The output folder's files but summary.json, as (name, content), in writing order:
 // solutions.csv, instances.csv (batches), families.csv (slack cables), pending.csv (stopped runs).
 std::vector<std::pair<std::string, std::string>> output_files(const Config& config,
-                                                              const std::vector<model::DgpProblem>& problems,
-                                                              const RunReport& report, const solve::BatchResult& result);
+                                                              const ProblemCache& problems, const RunReport& report,
+                                                              const solve::BatchResult& result);
 
 // summary.json's content, provenance included.
 std::string summary_text(const RunSummary& summary);

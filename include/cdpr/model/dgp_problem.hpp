@@ -76,6 +76,10 @@ class DgpProblem {
 public:
     // Throws std::invalid_argument on degenerate input or an empty domain.
     explicit DgpProblem(const ProblemSpec& spec);
+    // The box system() of DgpProblem(spec) searches, without building its equations (a few
+    // microseconds, where building them takes a millisecond): what a batch checks for each of
+    // its instances up front and starts each search from. Throws as the constructor does.
+    static interval::Box start_box(const ProblemSpec& spec);
 
     // The system searched: R1's 12 unknowns, or R2's or R3's 9 pose unknowns.
     const solve::System& system() const { return system_; }

@@ -12,7 +12,7 @@
 #include "cdpr/parallel/rank_stats.hpp"
 #include "cdpr/solve/drive_control.hpp"
 #include "cdpr/solve/search_options.hpp"
-#include "cdpr/solve/system.hpp"
+#include "cdpr/solve/system_source.hpp"
 
 namespace cdpr::parallel {
 
@@ -23,12 +23,14 @@ struct ParallelResult {
     std::vector<JobRecord> trace;       // one per job, in the order results came (MasterOptions::trace)
 };
 
-// Searches the systems (a batch of instances; the workers were given the same list) on from
-// `starts` (one per system). The list holds the boxes of every instance, the first instance's
-// on top, so workers stay busy across instances. When control.interrupted() turns true the
-// master saves a checkpoint at once (list + boxes in flight), tells the workers to cut their
-// jobs short (kAbort), collects what they return and stops them.
-ParallelResult run_master(const boost::mpi::communicator& comm, const std::vector<const solve::System*>& systems,
+// Searches the systems (a batch of instances; the workers were given the same source) on from
+// `starts` (one per system). The list holds the boxes of the instances begun, the first
+// instance's on top, so workers stay busy across instances; a fresh instance (DriveState::start)
+// is begun, in order, when the list runs short, so a large batch holds boxes of a few instances
+// only. When control.interrupted() turns true the master saves a checkpoint at once (list +
+// boxes in flight), tells the workers to cut their jobs short (kAbort), collects what they
+// return and stops them.
+ParallelResult run_master(const boost::mpi::communicator& comm, const solve::SystemSource& systems,
                           const solve::SearchOptions& options, const MasterOptions& master,
                           std::vector<solve::DriveState> starts, const solve::DriveControl& control = {});
 

@@ -19,10 +19,18 @@ struct DriveState {
     std::vector<interval::Box> boxes;  // still to search, in search order (first = next)
     std::vector<Solution> solutions;   // found so far, de-duplicated
     SearchStats stats;                 // summed over every run that led here
+    // Not begun: the search starts from the system's whole domain (SystemSource::domain), and
+    // `boxes` is empty. A batch so holds no box for an instance it has not reached.
+    bool fresh = false;
 
+    static DriveState start() {
+        DriveState s;
+        s.fresh = true;
+        return s;
+    }
     template <class Archive>
     void serialize(Archive& ar, unsigned /*version*/) {
-        ar & boxes & solutions & stats;
+        ar & boxes & solutions & stats & fresh;
     }
 };
 
@@ -63,9 +71,11 @@ struct DriveResult {
     SearchStats stats;                   // including the resumed state's
     StopReason stopped_by = StopReason::None;
     double solve_s = 0.0;                // this run only
+    bool fresh = false;                  // never begun (a stopped batch): its whole domain is pending
 
     bool complete() const { return stopped_by == StopReason::None; }
-    DriveState state() const { return {pending, solutions, stats}; }
+    std::size_t pending_count() const { return fresh ? 1 : pending.size(); }
+    DriveState state() const { return {pending, solutions, stats, fresh}; }
 };
 
 struct BatchResult {
@@ -86,7 +96,7 @@ struct BatchResult {
     }
     std::size_t pending() const {
         std::size_t n = 0;
-        for (const DriveResult& r : instances) n += r.pending.size();
+        for (const DriveResult& r : instances) n += r.pending_count();
         return n;
     }
 };
