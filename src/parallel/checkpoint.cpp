@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kMagic = "cdpr-dgp checkpoint 4\n";  // 1: one instance only, never released; 2: tensions in N; 3: no discarded_beyond_cap
+const std::string kMagic = "cdpr-dgp checkpoint 5\n";  // 1: one instance only, never released; 2: tensions in N; 3: no discarded_beyond_cap; 4: no fresh flag
 
 [[noreturn]] void fail(const fs::path& file, const std::string& what) {
     throw CheckpointError(file.string() + ": " + what);

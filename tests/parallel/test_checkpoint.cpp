@@ -170,3 +170,35 @@ TEST_CASE("an interrupted serial run stops soon and keeps what it did not search
     CHECK(rest.complete());
     CHECK(same_solutions(rest.solutions, full.solutions, 1e-9));
 }
+
+TEST_CASE("a batch stopped early saves the instances it did not reach as fresh, and resumes them", "[parallel]") {
+    TempDir dir;
+    solve::DriveResult full;
+    snapshots_of_a_full_run(full);
+    const solve::System& s = example2().system();
+    solve::SerialDriver driver(std::vector<const solve::System*>{&s, &s, &s}, {});
+    solve::DriveControl control;
+    control.limits.max_boxes = full.stats.boxes + 100;  // into the second instance
+    const solve::BatchResult cut = driver.run_batch(std::vector<solve::DriveState>(3, solve::DriveState::start()), control);
+    REQUIRE(cut.stopped_by == solve::StopReason::MaxBoxes);
+    CHECK(cut.instances[0].complete());
+    CHECK_FALSE(cut.instances[1].fresh);
+    CHECK_FALSE(cut.instances[1].pending.empty());
+    CHECK(cut.instances[2].fresh);
+    CHECK(cut.instances[2].pending.empty());
+    CHECK(cut.instances[2].pending_count() == 1);
+    CHECK(cut.instances[2].stopped_by == solve::StopReason::MaxBoxes);
+    CHECK(cut.pending() == cut.instances[1].pending.size() + 1);
+    const fs::path file = dir.path / "batch.checkpoint";
+    parallel::write_checkpoint(file, {"p", "c", cut.states()});
+    const std::vector<solve::DriveState> back = parallel::read_checkpoint(file).states;
+    REQUIRE(back.size() == 3);
+    CHECK_FALSE(back[0].fresh);
+    CHECK_FALSE(back[1].fresh);
+    CHECK(back[2].fresh);
+    CHECK(back[2].boxes.empty());
+    const solve::BatchResult rest = driver.run_batch(back);
+    REQUIRE(rest.complete());
+    for (const solve::DriveResult& r : rest.instances) CHECK(same_solutions(r.solutions, full.solutions, 1e-9));
+    CHECK(rest.instances[2].stats.boxes == full.stats.boxes);  // searched from its whole domain
+}
