@@ -14,6 +14,7 @@ add_library(cdpr_core
   model/input_frame_check.cpp
   model/lift_to_r1.cpp
   model/one_taut_families.cpp
+  model/path_links.cpp
   model/platform_pose.cpp
   model/pose_filter.cpp
   model/robot.cpp
@@ -49,6 +50,7 @@ target_sources(cdpr_core PRIVATE
   io/config.cpp
   io/output_dir.cpp
   io/problem_cache.cpp
+  io/branches_csv.cpp
   io/families_csv.cpp
   io/pending_csv.cpp
   io/run_report.cpp

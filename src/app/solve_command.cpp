@@ -287,6 +287,15 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         if (config.slack_cables)
             std::cout << "One-cable families (the platform hanging on one cable, free to turn about it): " << summary.family_arcs
                       << (summary.family_arcs == 1 ? " arc" : " arcs") << ", in " << (shown_dir / "families.csv").string() << ".\n";
+        if (config.trajectory) {
+            const io::PathSummary& p = summary.path;
+            std::cout << "Path: " << p.branches << (p.branches == 1 ? " branch" : " branches") << " over " << p.segments
+                      << (p.segments == 1 ? " segment" : " segments") << ", " << p.links
+                      << (p.links == 1 ? " link" : " links") << " proved; " << p.appears << " appear, " << p.vanishes
+                      << " vanish, " << p.unmatched << " unmatched, " << p.stability_changes << " stability "
+                      << (p.stability_changes == 1 ? "change" : "changes") << ", in "
+                      << (shown_dir / "branches.csv").string() << ".\n";
+        }
         std::cout << line << '\n';
         if (result.stopped_by == solve::StopReason::MaxTime || result.stopped_by == solve::StopReason::MaxBoxes)
             std::cout << "INCOMPLETE: stopped by solver." << summary.stopped_by

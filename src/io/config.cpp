@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -24,7 +25,7 @@ const std::vector<std::string> kCheckpointKeys = {"interval", "file"};
 const std::vector<std::string> kParallelKeys = {"bisections_per_job", "boxes_per_worker", "trace"};
 const std::vector<std::string> kRobotKeys = {"base", "platform", "center_of_mass", "load"};
 const std::vector<std::string> kCablesKeys = {"lengths", "batch"};
-const std::vector<std::string> kBatchKeys = {"lengths", "grid"};
+const std::vector<std::string> kBatchKeys = {"lengths", "grid", "path", "path_csv"};
 const std::vector<std::string> kGridKeys = {"rho1", "rho2", "rho3"};
 constexpr std::size_t kMaxInstances = 100000;  // a batch holds each instance's state and results (~2.5 kB)
 const std::vector<std::string> kSearchKeys = {"tension_max", "domain", "slack_cables"};
@@ -92,18 +93,74 @@ std::array<double, 3> three_lengths(const YamlField& f) {
     return {items[0].positive_number(), items[1].positive_number(), items[2].positive_number()};
 }
 
-// cables.batch: {lengths: [[r1, r2, r3], ...]} or {grid: {rho1: [from, to, count], ...}}.
-std::vector<std::array<double, 3>> read_batch(const YamlField& batch) {
-    batch.expect_map(kBatchKeys);
-    const std::optional<YamlField> list = batch.optional("lengths"), grid = batch.optional("grid");
-    if (list.has_value() == grid.has_value())
-        batch.fail(list ? "give either lengths or grid, not both" : "expected lengths: [[r1, r2, r3], ...] or grid: {rho1: [from, to, count], ...}");
+// A path's triples from a CSV file with the columns rho1, rho2, rho3 (others ignored), one row
+// per point; `f` is the key that names it, for the messages.
+std::vector<std::array<double, 3>> read_path_csv(const YamlField& f, const fs::path& file) {
+    const std::string name = file.string();
+    std::ifstream in(file);
+    if (!in) f.fail("cannot read " + name + (fs::exists(file) ? "" : ": no such file"));
+    std::string line;
+    auto fields = [](const std::string& l) {
+        std::vector<std::string> out(1);
+        for (char c : l)
+            if (c == ',') out.emplace_back();
+            else if (c != '\r' && c != ' ' && c != '"') out.back() += c;
+        return out;
+    };
+    if (!std::getline(in, line)) f.fail(name + " is empty: expected a header line with rho1,rho2,rho3");
+    const std::vector<std::string> header = fields(line);
+    std::array<std::size_t, 3> column{};
+    for (int i = 0; i < 3; ++i) {
+        const std::string want = "rho" + std::to_string(i + 1);
+        const auto it = std::find(header.begin(), header.end(), want);
+        if (it == header.end()) f.fail(name + ": the header has no column " + want);
+        column[i] = static_cast<std::size_t>(it - header.begin());
+    }
     std::vector<std::array<double, 3>> out;
-    if (list) {
+    for (int row = 2; std::getline(in, line); ++row) {
+        if (line.find_first_not_of(" \r") == std::string::npos) continue;
+        const std::vector<std::string> v = fields(line);
+        std::array<double, 3> l{};
+        for (int i = 0; i < 3; ++i) {
+            const std::string& text = column[i] < v.size() ? v[column[i]] : std::string();
+            char* end = nullptr;
+            l[i] = std::strtod(text.c_str(), &end);
+            if (text.empty() || *end != '\0' || !std::isfinite(l[i]) || !(l[i] > 0.0))
+                f.fail(name + ":" + std::to_string(row) + ": rho" + std::to_string(i + 1) +
+                       " must be a finite number > 0, got '" + text + "'");
+        }
+        out.push_back(l);
+        if (out.size() > kMaxInstances) f.fail(name + ": more than " + std::to_string(kMaxInstances) + " points");
+    }
+    return out;
+}
+
+// cables.batch: {lengths: [[r1, r2, r3], ...]}, {grid: {rho1: [from, to, count], ...}}, or a
+// path (cables.batch.path: [[r1, r2, r3], ...], or path_csv: FILE, relative to `base`), whose
+// consecutive triples are linked (Config::trajectory).
+std::vector<std::array<double, 3>> read_batch(const YamlField& batch, const fs::path& base, Config& c) {
+    batch.expect_map(kBatchKeys);
+    const std::optional<YamlField> list = batch.optional("lengths"), grid = batch.optional("grid"),
+                                   path = batch.optional("path"), csv = batch.optional("path_csv");
+    if (list.has_value() + grid.has_value() + path.has_value() + csv.has_value() != 1)
+        batch.fail(list || grid || path || csv ? "give one of lengths, grid, path and path_csv"
+                                               : "expected lengths: [[r1, r2, r3], ...], grid: {rho1: [from, to, count], "
+                                                 "...}, path: [[r1, r2, r3], ...] or path_csv: FILE");
+    c.trajectory = path || csv;
+    std::vector<std::array<double, 3>> out;
+    if (csv) {
+        const fs::path file = csv->string();
+        out = read_path_csv(*csv, file.is_absolute() ? file : base / file);
+        if (out.size() < 2) csv->fail("a path needs at least 2 points, the file has " + std::to_string(out.size()));
+        return out;
+    }
+    if (list || path) {
+        const YamlField& l = list ? *list : *path;
         const char* what = "a non-empty list of cable-length triples [[r1, r2, r3], ...]";
-        if (!list->node().IsSequence() || list->node().size() == 0) list->fail(std::string("expected ") + what);
-        if (list->node().size() > kMaxInstances) list->fail("more than " + std::to_string(kMaxInstances) + " instances");
-        for (const YamlField& item : list->items(list->node().size(), what)) out.push_back(three_lengths(item));
+        if (!l.node().IsSequence() || l.node().size() == 0) l.fail(std::string("expected ") + what);
+        if (l.node().size() > kMaxInstances) l.fail("more than " + std::to_string(kMaxInstances) + " instances");
+        if (path && l.node().size() < 2) l.fail("a path needs at least 2 triples");
+        for (const YamlField& item : l.items(l.node().size(), what)) out.push_back(three_lengths(item));
         return out;
     }
     grid->expect_map(kGridKeys);
@@ -133,7 +190,7 @@ void read_cables(const YamlField& cables, Config& c) {
     if (single && batch) cables.fail("give either lengths (one instance) or batch (several), not both");
     if (!single && !batch) cables.required("lengths");  // the usual message: missing required key
     c.batch = batch.has_value();
-    c.lengths = single ? std::vector{three_lengths(*single)} : read_batch(*batch);
+    c.lengths = single ? std::vector{three_lengths(*single)} : read_batch(*batch, c.path.parent_path(), c);
     for (int i = 0; i < 3; ++i) c.spec.instance.lengths[i] = c.lengths[0][i];
 }
 
@@ -394,6 +451,7 @@ nlohmann::json problem_identity(const Config& config) {
         id["solver"].erase("max_boxes");
     }
     id["solver"]["formulation"] = model::to_string(config.spec.formulation);  // the one solved, whatever chose it
+    if (id["cables"]["batch"].contains("path_csv")) id["cables"]["batch"]["path_csv lengths"] = config.lengths;  // the file's content
     return id;
 }
 

@@ -133,6 +133,16 @@ RunReport report_run(const Config& config, const ProblemCache& problems, solve::
             summary.family_arcs += arcs;
         }
     }
+    if (config.trajectory) {  // links between consecutive instances, where both were reported
+        std::vector<model::SegmentLinks> links;
+        std::vector<bool> complete;
+        for (const InstanceSummary& i : instances) complete.push_back(i.status == "complete");
+        for (std::size_t k = 0; k + 1 < out.solutions.size(); ++k)
+            links.push_back(model::link_segment(config.instance(k).instance, out.solutions[k],
+                                                config.instance(k + 1).instance, out.solutions[k + 1]));
+        out.branches = branch_rows(out.solutions, links, complete, summary.path);
+        summary.trajectory = true;
+    }
     if (config.batch) summary.instances = instances;
     const std::shared_ptr<const model::DgpProblem> first = problems.problem(0);
     summary.status = status_name(result.stopped_by);
@@ -168,6 +178,7 @@ std::vector<std::pair<std::string, std::string>> output_files(const Config& conf
         if (config.batch) {
             add("solutions.csv", [&](std::ostream& o) { write_batch_solutions_csv(o, report.solutions, config.lengths); });
             add("instances.csv", [&](std::ostream& o) { write_instances_csv(o, report.summary.instances, true); });
+            if (config.trajectory) add("branches.csv", [&](std::ostream& o) { write_branches_csv(o, report.branches); });
         } else {
             add("solutions.csv", [&](std::ostream& o) { write_solutions_csv(o, report.solutions[0]); });
         }
@@ -179,6 +190,7 @@ std::vector<std::pair<std::string, std::string>> output_files(const Config& conf
     } else if (config.batch) {
         add("solutions.csv", [&](std::ostream& o) { write_batch_solutions_csv(o, report.solutions, config.lengths); });
         add("instances.csv", [&](std::ostream& o) { write_instances_csv(o, report.summary.instances); });
+        if (config.trajectory) add("branches.csv", [&](std::ostream& o) { write_branches_csv(o, report.branches); });
         if (!result.complete())
             add("pending.csv", [&](std::ostream& o) { write_batch_pending_csv(o, names, pending); });
     } else {

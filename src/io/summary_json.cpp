@@ -96,6 +96,15 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
         }
         j["instances"] = {{"count", run.instances.size()}, {"file", "instances.csv"}, {"list", list}};
     }
+    if (run.trajectory)
+        j["path"] = {{"file", "branches.csv"},
+                     {"segments", run.path.segments},
+                     {"links", run.path.links},
+                     {"branches", run.path.branches},
+                     {"appears", run.path.appears},
+                     {"vanishes", run.path.vanishes},
+                     {"unmatched", run.path.unmatched},
+                     {"stability_changes", run.path.stability_changes}};
     j["config"] = run.config;
     j["provenance"] = provenance;
     return j;

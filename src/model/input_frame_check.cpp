@@ -14,10 +14,9 @@ using interval::Interval;
 
 namespace {
 
-expr::Tape build_tape(const Instance& in, int slack) {
+expr::Tape build_tape(const Instance& in, const ExactConstants& exact, int slack) {
     const interval::ScopedFpState fp;
     const Robot& r = in.robot;
-    const ExactConstants exact = exact_constants(in);
     expr::Graph g;
     auto c = [&](const Interval& v) { return expr::constant(g, v); };
     Expr y[12];
@@ -65,9 +64,34 @@ expr::Tape build_tape(const Instance& in, int slack) {
     return expr::Tape(g, f, 12);
 }
 
+// The constants of every length triple between those of `a` and `b`: rho^2 and 1/rho are
+// monotone in rho > 0, so the hull of their enclosures at the two ends holds them all.
+ExactConstants hull_of(const Instance& a, const Instance& b) {
+    const interval::ScopedFpState fp;
+    ExactConstants h = exact_constants(a);
+    const ExactConstants e = exact_constants(b);
+    for (int i = 0; i < 3; ++i) {
+        h.rho2[i] = interval::hull(h.rho2[i], e.rho2[i]);
+        h.inv_rho[i] = interval::hull(h.inv_rho[i], e.inv_rho[i]);
+    }
+    return h;
+}
+
 }  // namespace
 
-InputFrameCheck::InputFrameCheck(const Instance& instance, int slack) : tape_(build_tape(instance, slack)) {}
+InputFrameCheck::InputFrameCheck(const Instance& instance, int slack)
+    : tape_(build_tape(instance, exact_constants(instance), slack)) {}
+
+InputFrameCheck::InputFrameCheck(const Instance& from, const Instance& to, int slack)
+    : tape_(build_tape(from, hull_of(from, to), slack)) {}
+
+bool InputFrameCheck::proves_unique(const Box& box) const {
+    const interval::ScopedFpState fp;
+    solve::Krawczyk krawczyk(tape_);
+    expr::Workspace w;
+    tape_.prepare(w);
+    return krawczyk.proves_unique(box, w);
+}
 
 std::optional<Box> InputFrameCheck::verify(const Box& enclosure) const {
     const interval::ScopedFpState fp;

@@ -231,7 +231,11 @@ TEST_CASE("bad configs give one-line errors with file, line and key", "[io][conf
         {"two documents", joined(kValid) + "---\n" + joined(kValid), "bad.yaml:1: top level: the file holds 2 YAML documents"},
         {"lengths and batch", variant(7, "  lengths: [7.5, 10.0, 9.5]\n  batch: {lengths: [[1, 2, 3]]}"),
          "bad.yaml:7: cables: give either lengths (one instance) or batch (several), not both"},
-        {"batch with neither list nor grid", variant(7, "  batch: {}"), "bad.yaml:7: cables.batch: expected lengths: [[r1, r2, r3], ...] or grid:"},
+        {"batch with neither list nor grid", variant(7, "  batch: {}"), "bad.yaml:7: cables.batch: expected lengths: [[r1, r2, r3], ...], grid:"},
+        {"batch with two kinds", variant(7, "  batch: {lengths: [[1, 2, 3]], path: [[1, 2, 3], [1, 2, 4]]}"),
+         "bad.yaml:7: cables.batch: give one of lengths, grid, path and path_csv"},
+        {"path of one triple", variant(7, "  batch: {path: [[7.5, 10, 9.5]]}"), "bad.yaml:7: cables.batch.path: a path needs at least 2 triples"},
+        {"path_csv missing", variant(7, "  batch: {path_csv: nowhere.csv}"), "bad.yaml:7: cables.batch.path_csv: cannot read"},
         {"batch list of a bad triple", variant(7, "  batch: {lengths: [[7.5, 10, 9.5], [7.5, 10]]}"),
          "bad.yaml:7: cables.batch.lengths[1]: expected a list of 3 cable lengths, got a list of 2 items"},
         {"batch length not positive", variant(7, "  batch: {lengths: [[7.5, 0, 9.5]]}"), "cables.batch.lengths[0][1]: must be > 0"},
@@ -408,7 +412,31 @@ TEST_CASE("a batch of cable lengths loads as a list or a grid", "[io][config]") 
     CHECK(grid.lengths[5] == std::array<double, 3>{8, 10, 9.5});
     const Config single = load_config(dir.write("s.yaml", joined(kValid)));
     CHECK_FALSE(single.batch);
+    CHECK_FALSE(single.trajectory);
     CHECK(single.lengths.size() == 1);
+}
+
+TEST_CASE("a path loads from a list or a CSV file beside the config, and its errors name the row", "[io][config]") {
+    TempDir dir;
+    const Config list = load_config(dir.write("p.yaml", variant(7, "  batch: {path: [[7.5, 10, 9.5], [7.6, 10.1, 9.4]]}")));
+    CHECK(list.batch);
+    CHECK(list.trajectory);
+    REQUIRE(list.lengths.size() == 2);
+    CHECK(list.lengths[1] == std::array<double, 3>{7.6, 10.1, 9.4});
+    dir.write("path.csv", "t,rho3,rho1,rho2\n0,9.5,7.5,10\n1, 9.4 ,7.6,10.1\r\n\n");
+    const Config csv = load_config(dir.write("c.yaml", variant(7, "  batch: {path_csv: path.csv}")));  // beside the config
+    CHECK(csv.trajectory);
+    CHECK(csv.lengths == list.lengths);
+    // The file's lengths are part of the problem's identity (a resume checks them).
+    dir.write("path.csv", "rho1,rho2,rho3\n7.5,10,9.5\n7.7,10.1,9.4\n");
+    const Config changed = load_config(dir.path() / "c.yaml");
+    CHECK(problem_identity(changed) != problem_identity(csv));
+    const std::string m = (dir.write("path.csv", "rho1,rho2,rho3\n7.5,10,9.5\n7.6,ten,9.4\n"), error_of(dir, variant(7, "  batch: {path_csv: path.csv}")));
+    CHECK_THAT(m, Catch::Contains("bad.yaml:7: cables.batch.path_csv:") && Catch::Contains("path.csv:3: rho2 must be a finite number > 0, got 'ten'"));
+    dir.write("path.csv", "rho1,rho3\n7.5,9.5\n");
+    CHECK_THAT(error_of(dir, variant(7, "  batch: {path_csv: path.csv}")), Catch::Contains("the header has no column rho2"));
+    dir.write("path.csv", "rho1,rho2,rho3\n7.5,10,9.5\n");
+    CHECK_THAT(error_of(dir, variant(7, "  batch: {path_csv: path.csv}")), Catch::Contains("a path needs at least 2 points, the file has 1"));
 }
 
 TEST_CASE("command-line overrides (--set) replace or add keys before validation and name themselves in errors", "[io][config]") {

@@ -40,6 +40,9 @@ struct Config {
     // The cable lengths of each instance: one (cables.lengths) or a batch (cables.batch).
     std::vector<std::array<double, 3>> lengths;
     bool batch = false;
+    // cables.batch.path or path_csv: the instances are points of a path, in order; how each
+    // equilibrium continues from one to the next is proved (model/path_links.hpp).
+    bool trajectory = false;
     solve::SearchOptions options;
     solve::Limits limits;
     parallel::MasterOptions parallel;  // used when run with more than one MPI rank

@@ -25,7 +25,7 @@ public:
 };
 
 // Every file a solve may write into its output folder.
-inline const std::vector<std::string> kRunFiles = {"solutions.csv", "instances.csv", "families.csv", "pending.csv", "trace.csv",
+inline const std::vector<std::string> kRunFiles = {"solutions.csv", "instances.csv", "branches.csv", "families.csv", "pending.csv", "trace.csv",
                                                    "summary.json"};
 
 class OutputDir {

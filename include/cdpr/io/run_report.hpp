@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "cdpr/io/branches_csv.hpp"
 #include "cdpr/io/config.hpp"
 #include "cdpr/io/problem_cache.hpp"
 #include "cdpr/io/summary_json.hpp"
@@ -33,6 +34,8 @@ struct RunReport {
     bool report_stopped = false;  // `stop` stopped the report phase (the search was complete)
     // search.slack_cables: per instance, the one-cable families (model/one_taut_families.hpp).
     std::vector<std::vector<model::OneTautFamily>> families;
+    // cables.batch.path: how the solutions continue from instance to instance (branches.csv).
+    std::vector<BranchRow> branches;
 };
 
 // After a complete search the lift and the report obey `stop` (may be empty: never stops); when
@@ -42,7 +45,8 @@ RunReport report_run(const Config& config, const ProblemCache& problems, solve::
                      const ReportStop& stop);
 
 // The output folder's files but summary.json, as (name, content), in writing order:
-// solutions.csv, instances.csv (batches), families.csv (slack cables), pending.csv (stopped runs).
+// solutions.csv, instances.csv (batches), branches.csv (paths), families.csv (slack cables),
+// pending.csv (stopped runs).
 std::vector<std::pair<std::string, std::string>> output_files(const Config& config,
                                                               const ProblemCache& problems, const RunReport& report,
                                                               const solve::BatchResult& result);

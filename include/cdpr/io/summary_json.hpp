@@ -2,7 +2,8 @@
 // summary.json (schema 2: counts.boundary and counts.verified, csv_schema): what was run, how it ended and how long it took. Top-level keys:
 // schema, csv_schema (of solutions.csv), status, counts, stats, time, domain, checkpoint, config, provenance, pending (only
 // when a limit or a signal stopped the run), parallel (only when more than one rank ran) and
-// instances (batch runs: one entry per instance; counts, stats and pending are the totals).
+// instances (batch runs: one entry per instance; counts, stats and pending are the totals) and
+// path (path batches: the branches' totals).
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -35,6 +36,15 @@ struct InstanceSummary {
     std::size_t family_arcs = 0;             // rows of families.csv (one-cable families)
 };
 
+// A path batch's branches (branches.csv): links proved between consecutive instances, branches,
+// their ends (appears and vanishes: proved to leave the searched set within a segment;
+// unmatched: no link proved, counted per side) and stability changes along a link.
+struct PathSummary {
+    std::size_t segments = 0, links = 0, branches = 0;
+    std::size_t appears = 0, vanishes = 0, unmatched = 0;
+    std::size_t stability_changes = 0;
+};
+
 struct RunSummary {
     std::string status = "complete";         // complete | incomplete | interrupted
     std::size_t certified = 0, uncertain = 0;
@@ -62,6 +72,8 @@ struct RunSummary {
     parallel::MasterOptions parallel;
     double master_s_per_job = 0.0;
     std::vector<InstanceSummary> instances;  // batch runs only
+    bool trajectory = false;                 // cables.batch.path: `path` is written
+    PathSummary path;
 };
 
 // The taut sets in the order of by_taut: all three taut, then cable 1, 2, 3 slack.

@@ -26,11 +26,19 @@ public:
     // `slack` (0..2, -1: none): the two-taut sub-problem with that cable slack, as build_r1 writes
     // it (its tension slot holds s_j = rho_j^2 - |b_j - A_j|^2, its tension is 0).
     explicit InputFrameCheck(const Instance& instance, int slack = -1);
+    // The equations for every length triple between those of `from` and `to` (the same robot):
+    // rho_i^2 and 1/rho_i are the hulls of their enclosures at the two. A box it proves holds,
+    // for each such triple, exactly one root.
+    InputFrameCheck(const Instance& from, const Instance& to, int slack = -1);
 
     // A box in the input frame (12 unknowns) proved to hold exactly one root of the user's
     // equations, found from `enclosure` (the solution mapped from the canonical frame), tightened
     // by Krawczyk steps; nullopt when no proof was found.
     std::optional<interval::Box> verify(const interval::Box& enclosure) const;
+
+    // Krawczyk's test on the box as given: exactly one root in it (for every length triple of a
+    // segment's check).
+    bool proves_unique(const interval::Box& box) const;
 
     const expr::Tape& tape() const { return tape_; }
 

@@ -1,0 +1,37 @@
+#pragma once
+// Branches along a path of cable lengths (cables.batch.path): which certified equilibrium at one
+// length triple continues into which at the next. Enclosures at different lengths never meet,
+// so a link is proved, never guessed: a box X holding both enclosures is shown to hold exactly
+// one root of the user's equations (input_frame_check.hpp, the solutions' taut set) for every
+// length triple between the two, by Krawczyk's test with rho_i^2 and 1/rho_i as intervals. The
+// roots in X then form a closed graph over the segment with one point per triple, so the root
+// moves continuously (J regular all along) from the one to the other. Where X is too wide for
+// the test, the segment is cut at its middle triple, the root there found near the middle of
+// the two (Newton, then certified) and each half proved, down to kMaxLinkCuts levels.
+//
+// What the links prove beyond themselves, when both searches are complete and every solution of
+// both triples is certified: a solution at the first triple with no link `vanishes` within the
+// segment (leaves the searched set: a fold, a tension reaching 0 or its cap, a bound) if every
+// solution at the second has a link from another one, since a branch through a regular root is
+// unique and each of those is taken; likewise one at the second `appears`. Otherwise a solution
+// without a link is `unmatched`: it may continue, the proof was not found.
+#include <vector>
+
+#include "cdpr/model/dgp_problem.hpp"
+#include "cdpr/model/robot.hpp"
+
+namespace cdpr::model {
+
+inline constexpr int kMaxLinkCuts = 4;  // a segment is cut into at most 2^4 pieces
+
+struct SegmentLinks {
+    std::vector<int> next;      // per solution of the first triple: the index at the second, or -1
+    std::vector<int> previous;  // per solution of the second: the index at the first, or -1
+};
+
+// `from` and `to`: the robot at two consecutive length triples; `a`, `b`: their solutions (input
+// frame). Only certified solutions of one taut set are linked.
+SegmentLinks link_segment(const Instance& from, const std::vector<ReportedSolution>& a, const Instance& to,
+                          const std::vector<ReportedSolution>& b);
+
+}  // namespace cdpr::model

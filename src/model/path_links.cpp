@@ -1,0 +1,127 @@
+#include "cdpr/model/path_links.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <optional>
+#include <tuple>
+
+#include "cdpr/interval/fp_state.hpp"
+#include "cdpr/model/input_frame_check.hpp"
+#include "cdpr/solve/newton_polish.hpp"
+
+namespace cdpr::model {
+
+using interval::Box;
+using interval::Interval;
+
+namespace {
+
+Box box_of(const std::array<Interval, kUnknowns>& e) {
+    Box b(kUnknowns);
+    for (int i = 0; i < kUnknowns; ++i) b[i] = e[i];
+    return b;
+}
+
+// The hull of two boxes, widened on each side by `share` of its largest width plus a little: the
+// roots of the segment spread in every coordinate, not only in those that differ at its ends.
+Box widened_hull(const Box& a, const Box& b, double share) {
+    Box x(kUnknowns);
+    double widest = 0.0;
+    for (int i = 0; i < kUnknowns; ++i) widest = std::max(widest, interval::hull(a[i], b[i]).width());
+    for (int i = 0; i < kUnknowns; ++i) {
+        const Interval h = interval::hull(a[i], b[i]);
+        const double r = share * widest + 1e-9 * (1.0 + std::fabs(h.mid()));
+        x[i] = {interval::down(h.lo() - r), interval::up(h.hi() + r)};
+    }
+    return x;
+}
+
+// Krawczyk's test on the hull of the two enclosures, as it is and widened.
+bool proved_directly(const InputFrameCheck& segment, const Box& a, const Box& b) {
+    for (const double share : {0.1, 0.5, 1.5})
+        if (segment.proves_unique(widened_hull(a, b, share))) return true;
+    return false;
+}
+
+Instance at_lengths(const Instance& in, const std::array<double, 3>& lengths) {
+    Instance out = in;
+    out.lengths = lengths;
+    return out;
+}
+
+// The root at the middle triple of the segment near the middle of the two ends, certified.
+std::optional<std::pair<Box, std::vector<double>>> middle_root(const Instance& middle, int slack, const Box& a,
+                                                                const std::vector<double>& pa, const Box& b,
+                                                                const std::vector<double>& pb) {
+    const InputFrameCheck check(middle, slack);
+    std::vector<double> x(kUnknowns);
+    for (int i = 0; i < kUnknowns; ++i) x[i] = 0.5 * (pa[i] + pb[i]);
+    expr::Workspace w;
+    check.tape().prepare(w);
+    solve::newton_polish(check.tape(), widened_hull(a, b, 0.5), x, w, 30);
+    Box around(kUnknowns);
+    for (int i = 0; i < kUnknowns; ++i) around[i] = Interval(x[i]);
+    std::optional<Box> proved = check.verify(around);
+    if (!proved) return std::nullopt;
+    return std::make_pair(*proved, x);
+}
+
+bool linked(const Instance& from, const Box& a, const std::vector<double>& pa, const Instance& to, const Box& b,
+            const std::vector<double>& pb, int slack, int cuts_left) {
+    if (proved_directly(InputFrameCheck(from, to, slack), a, b)) return true;
+    if (cuts_left == 0) return false;
+    std::array<double, 3> mid;
+    for (int i = 0; i < 3; ++i) mid[i] = 0.5 * (from.lengths[i] + to.lengths[i]);
+    const Instance middle = at_lengths(from, mid);
+    const auto m = middle_root(middle, slack, a, pa, b, pb);
+    return m && linked(from, a, pa, middle, m->first, m->second, slack, cuts_left - 1) &&
+           linked(middle, m->first, m->second, to, b, pb, slack, cuts_left - 1);
+}
+
+}  // namespace
+
+SegmentLinks link_segment(const Instance& from, const std::vector<ReportedSolution>& a, const Instance& to,
+                          const std::vector<ReportedSolution>& b) {
+    const interval::ScopedFpState fp;
+    SegmentLinks out{std::vector<int>(a.size(), -1), std::vector<int>(b.size(), -1)};
+    // Candidate pairs, nearest first (largest coordinate difference of the points).
+    std::vector<std::tuple<double, int, int>> pairs;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        for (std::size_t j = 0; j < b.size(); ++j) {
+            if (a[i].status != solve::SolutionStatus::Certified || b[j].status != solve::SolutionStatus::Certified ||
+                a[i].slack_cable != b[j].slack_cable)
+                continue;
+            double d = 0.0;
+            for (int k = 0; k < kUnknowns; ++k) d = std::max(d, std::fabs(a[i].point[k] - b[j].point[k]));
+            pairs.emplace_back(d, static_cast<int>(i), static_cast<int>(j));
+        }
+    std::sort(pairs.begin(), pairs.end());
+    std::map<int, std::unique_ptr<InputFrameCheck>> segment;  // per taut set
+    auto point = [](const ReportedSolution& s) { return std::vector<double>(s.point.begin(), s.point.end()); };
+    // First the whole segment for every pair; then, for a solution still without a link, the
+    // segment cut in pieces for its nearest partner without one.
+    for (const auto& [d, i, j] : pairs) {
+        if (out.next[i] >= 0 || out.previous[j] >= 0) continue;
+        std::unique_ptr<InputFrameCheck>& check = segment[a[i].slack_cable];
+        if (!check) check = std::make_unique<InputFrameCheck>(from, to, a[i].slack_cable);
+        if (proved_directly(*check, box_of(a[i].enclosure), box_of(b[j].enclosure))) out.next[i] = j, out.previous[j] = i;
+    }
+    for (const auto& [d, i, j] : pairs) {
+        if (out.next[i] >= 0 || out.previous[j] >= 0) continue;
+        const bool tried = out.next[i] == -2 || out.previous[j] == -2;
+        if (tried) continue;
+        if (linked(from, box_of(a[i].enclosure), point(a[i]), to, box_of(b[j].enclosure), point(b[j]), a[i].slack_cable,
+                   kMaxLinkCuts)) {
+            out.next[i] = j, out.previous[j] = i;
+        } else {
+            out.next[i] = -2, out.previous[j] = -2;  // one try each
+        }
+    }
+    for (int& k : out.next) k = std::max(k, -1);
+    for (int& k : out.previous) k = std::max(k, -1);
+    return out;
+}
+
+}  // namespace cdpr::model
