@@ -60,10 +60,11 @@ endif()
 install(TARGETS cdpr-dgp)
 install(PROGRAMS scripts/mpirun-cdpr TYPE BIN)
 set(_cdpr_scripts ${CMAKE_INSTALL_DATADIR}/cdpr-dgp/scripts)
-install(PROGRAMS scripts/sweep scripts/plot scripts/plot_poses scripts/plot_map scripts/population scripts/trace-model
+install(PROGRAMS scripts/sweep scripts/plot scripts/plot_poses scripts/plot_map scripts/plot_path scripts/population
+                 scripts/trace-model
         DESTINATION ${_cdpr_scripts})
 install(FILES scripts/cdpr_paths.py scripts/equilibrium_check.py scripts/venv_setup.py scripts/requirements.txt
-              python/cdpr_dgp/poses_plot.py python/cdpr_dgp/map_plot.py
+              python/cdpr_dgp/poses_plot.py python/cdpr_dgp/map_plot.py python/cdpr_dgp/path_plot.py
         DESTINATION ${_cdpr_scripts})
 # Tells cdpr_paths.py it is an installed copy, and where bin/ is from there.
 file(RELATIVE_PATH _cdpr_bindir ${CMAKE_INSTALL_FULL_DATADIR}/cdpr-dgp/scripts ${CMAKE_INSTALL_FULL_BINDIR})

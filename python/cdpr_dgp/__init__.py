@@ -16,6 +16,6 @@ from .robot import Robot
 from .config import Config, load_config
 from .result import Result
 from .solving import solve, solve_batch
-from .plotting import plot_map, plot_poses
+from .plotting import plot_map, plot_path, plot_poses
 
-__all__ = ["Robot", "Config", "load_config", "Result", "solve", "solve_batch", "plot_poses", "plot_map"]
+__all__ = ["Robot", "Config", "load_config", "Result", "solve", "solve_batch", "plot_poses", "plot_map", "plot_path"]

@@ -1,10 +1,10 @@
-"""plot_poses(result), plot_map(result): the drawings of scripts/plot_poses and scripts/plot_map as
-matplotlib figures."""
+"""plot_poses(result), plot_map(result), plot_path(result): the drawings of scripts/plot_poses,
+scripts/plot_map and scripts/plot_path as matplotlib figures."""
 from __future__ import annotations
 
 from typing import Any, List, Optional, Tuple
 
-from . import map_plot, poses_plot
+from . import map_plot, path_plot, poses_plot
 
 
 def plot_poses(result: Any, instance: int = 0, columns: int = 3, title: str = "solutions") -> List[Any]:
@@ -39,3 +39,13 @@ def plot_map(result: Any, x: Optional[str] = None, y: Optional[str] = None, slic
     instances = map_plot.instances_from_csv(result.files["instances.csv"].decode("utf-8"),
                                             result.files["solutions.csv"].decode("utf-8"), slack)
     return map_plot.figures(instances, "", x, y, slices, slack)
+
+
+def plot_path(result: Any, y: str = "gz") -> Any:
+    """The branches of a path result (cables.batch.path; scripts/plot_path): one matplotlib
+    figure, `y` (a numeric column of solutions.csv, default gz) against the distance along the
+    path, proved links as lines. Needs matplotlib."""
+    if "branches.csv" not in result.files:
+        raise ValueError("plot_path needs a path result (cables.batch.path or path_csv)")
+    text = {n: result.files[n].decode("utf-8") for n in ("instances.csv", "solutions.csv", "branches.csv")}
+    return path_plot.figure(path_plot.path_from_csv(text["instances.csv"], text["solutions.csv"], text["branches.csv"]), y)

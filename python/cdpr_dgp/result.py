@@ -12,8 +12,9 @@ from typing import Any, Dict, Mapping
 import numpy as np
 
 # Columns of the CSV files that are text or counts (int64); the rest are float64.
-_TEXT_COLUMNS = {"status", "stability", "boundary", "taut", "kind"}
-_INT_COLUMNS = {"id", "instance", "solutions", "certified", "uncertain", "boxes", "pending_boxes", "family", "cable", "full"}
+_TEXT_COLUMNS = {"status", "stability", "boundary", "taut", "kind", "previous", "next", "change"}
+_INT_COLUMNS = {"id", "instance", "solutions", "certified", "uncertain", "boxes", "pending_boxes", "family", "cable", "full",
+                "branch"}
 
 
 def _table(text: str) -> np.ndarray:
@@ -52,6 +53,8 @@ class Result:
     summary: the whole summary.json as a dict.
     instances: batches: one dict per instance (instances.csv's row, with its status), else None.
     families: with slack cables, the one-cable families (families.csv, one row per arc), else None.
+    branches: paths (cables.batch.path): how each solution continues (branches.csv: instance,
+        id, branch, previous, next, stability, change), else None.
     files: {name: bytes}, the output folder's files; save(dir) writes them.
     """
 
@@ -61,6 +64,7 @@ class Result:
         self.solutions = _table(self.files["solutions.csv"].decode("utf-8"))
         self.pending = (_table(self.files["pending.csv"].decode("utf-8")) if "pending.csv" in self.files else None)
         self.families = (_table(self.files["families.csv"].decode("utf-8")) if "families.csv" in self.files else None)
+        self.branches = (_table(self.files["branches.csv"].decode("utf-8")) if "branches.csv" in self.files else None)
         self.instances = None
         if "instances.csv" in self.files:
             t = _table(self.files["instances.csv"].decode("utf-8"))

@@ -8,8 +8,13 @@ namespace cdpr::io {
 
 namespace {
 
-bool all_certified(const std::vector<model::ReportedSolution>& s) {
-    return std::all_of(s.begin(), s.end(), [](const model::ReportedSolution& r) { return r.status == solve::SolutionStatus::Certified; });
+// Every solution certified, and none straddling a bound (its root may lie outside the searched
+// set, and one found by two searches of a slack-cable run is listed once): then the list holds
+// exactly the roots in the searched set.
+bool exactly_the_roots(const std::vector<model::ReportedSolution>& s) {
+    return std::all_of(s.begin(), s.end(), [](const model::ReportedSolution& r) {
+        return r.status == solve::SolutionStatus::Certified && r.boundary.empty();
+    });
 }
 
 bool all_linked(const std::vector<int>& to) {
@@ -35,7 +40,8 @@ std::vector<BranchRow> branch_rows(const std::vector<std::vector<model::Reported
     for (std::size_t k = 0; k < links.size(); ++k) {
         const model::SegmentLinks& l = links[k];
         // Only then does a missing link tell that the branch leaves the searched set.
-        const bool clean = complete[k] && complete[k + 1] && all_certified(solutions[k]) && all_certified(solutions[k + 1]);
+        const bool clean = complete[k] && complete[k + 1] && exactly_the_roots(solutions[k]) &&
+                           exactly_the_roots(solutions[k + 1]);
         for (std::size_t i = 0; i < l.next.size(); ++i) {
             BranchRow& r = rows[k][i];
             if (l.next[i] >= 0) {

@@ -93,6 +93,30 @@ bool InputFrameCheck::proves_unique(const Box& box) const {
     return krawczyk.proves_unique(box, w);
 }
 
+bool InputFrameCheck::proves_unique_around(const Box& start) const {
+    const interval::ScopedFpState fp;
+    solve::Krawczyk krawczyk(tape_);
+    expr::Workspace w;
+    tape_.prepare(w);
+    Box x = start;
+    for (int it = 0; it < 12; ++it) {
+        const std::optional<Box> k = krawczyk.image(x, w);
+        if (!k) return false;
+        bool inside = true;
+        for (std::size_t i = 0; i < x.size() && inside; ++i) inside = x[i].interior_contains((*k)[i]);
+        if (inside) return true;
+        // Epsilon-inflation: the image (with `start`, which the box must hold), widened by a tenth
+        // of each width and a little. (Growing the last box instead widens every coordinate each
+        // time, and one that the others feed may then never fit.)
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            const Interval h = interval::hull(start[i], (*k)[i]);
+            const double r = 0.1 * h.width() + 1e-12 * (1.0 + std::fabs(h.mid()));
+            x[i] = {interval::down(h.lo() - r), interval::up(h.hi() + r)};
+        }
+    }
+    return false;
+}
+
 std::optional<Box> InputFrameCheck::verify(const Box& enclosure) const {
     const interval::ScopedFpState fp;
     solve::Krawczyk krawczyk(tape_);

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "cdpr/interval/fp_state.hpp"
+#include "cdpr/interval/tight_ops.hpp"
 #include "cdpr/model/input_frame_check.hpp"
 #include "cdpr/solve/newton_polish.hpp"
 
@@ -18,10 +19,29 @@ using interval::Interval;
 
 namespace {
 
-Box box_of(const std::array<Interval, kUnknowns>& e) {
-    Box b(kUnknowns);
-    for (int i = 0; i < kUnknowns; ++i) b[i] = e[i];
-    return b;
+// A solution as the segment's equations see it: its enclosure and point, and for a two-taut one
+// the slack variable s_j = rho_j^2 - |b_j - A_j|^2 in its slot (the report puts the slack
+// cable's tension, 0, there), enclosed over the enclosure of b_j.
+struct Linkable {
+    Box box = Box(kUnknowns);
+    std::vector<double> point = std::vector<double>(kUnknowns);
+};
+
+Linkable linkable(const Instance& in, const ReportedSolution& s) {
+    Linkable out;
+    for (int i = 0; i < kUnknowns; ++i) out.box[i] = s.enclosure[i], out.point[i] = s.point[i];
+    const int j = s.slack_cable;
+    if (j >= 0) {
+        Interval gap = interval::tight_sqr(in.lengths[j]);
+        double at = in.lengths[j] * in.lengths[j];
+        for (int k = 0; k < 3; ++k) {
+            gap = gap - sqr(s.enclosure[3 * j + k] - Interval(in.robot.base[j](k)));
+            at -= (s.point[3 * j + k] - in.robot.base[j](k)) * (s.point[3 * j + k] - in.robot.base[j](k));
+        }
+        out.box[9 + j] = gap;
+        out.point[9 + j] = at;
+    }
+    return out;
 }
 
 // The hull of two boxes, widened on each side by `share` of its largest width plus a little: the
@@ -38,11 +58,9 @@ Box widened_hull(const Box& a, const Box& b, double share) {
     return x;
 }
 
-// Krawczyk's test on the hull of the two enclosures, as it is and widened.
+// Krawczyk's test on boxes grown from the hull of the two enclosures (epsilon-inflation).
 bool proved_directly(const InputFrameCheck& segment, const Box& a, const Box& b) {
-    for (const double share : {0.1, 0.5, 1.5})
-        if (segment.proves_unique(widened_hull(a, b, share))) return true;
-    return false;
+    return segment.proves_unique_around(widened_hull(a, b, 0.0));
 }
 
 Instance at_lengths(const Instance& in, const std::array<double, 3>& lengths) {
@@ -98,29 +116,26 @@ SegmentLinks link_segment(const Instance& from, const std::vector<ReportedSoluti
             pairs.emplace_back(d, static_cast<int>(i), static_cast<int>(j));
         }
     std::sort(pairs.begin(), pairs.end());
+    std::vector<Linkable> la, lb;
+    for (const ReportedSolution& s : a) la.push_back(linkable(from, s));
+    for (const ReportedSolution& s : b) lb.push_back(linkable(to, s));
     std::map<int, std::unique_ptr<InputFrameCheck>> segment;  // per taut set
-    auto point = [](const ReportedSolution& s) { return std::vector<double>(s.point.begin(), s.point.end()); };
     // First the whole segment for every pair; then, for a solution still without a link, the
-    // segment cut in pieces for its nearest partner without one.
+    // segment cut in pieces, nearest partners first, at most kCutTries times per solution.
     for (const auto& [d, i, j] : pairs) {
         if (out.next[i] >= 0 || out.previous[j] >= 0) continue;
         std::unique_ptr<InputFrameCheck>& check = segment[a[i].slack_cable];
         if (!check) check = std::make_unique<InputFrameCheck>(from, to, a[i].slack_cable);
-        if (proved_directly(*check, box_of(a[i].enclosure), box_of(b[j].enclosure))) out.next[i] = j, out.previous[j] = i;
+        if (proved_directly(*check, la[i].box, lb[j].box)) out.next[i] = j, out.previous[j] = i;
     }
+    constexpr int kCutTries = 2;
+    std::vector<int> tries_a(a.size(), 0), tries_b(b.size(), 0);
     for (const auto& [d, i, j] : pairs) {
-        if (out.next[i] >= 0 || out.previous[j] >= 0) continue;
-        const bool tried = out.next[i] == -2 || out.previous[j] == -2;
-        if (tried) continue;
-        if (linked(from, box_of(a[i].enclosure), point(a[i]), to, box_of(b[j].enclosure), point(b[j]), a[i].slack_cable,
-                   kMaxLinkCuts)) {
+        if (out.next[i] >= 0 || out.previous[j] >= 0 || tries_a[i] >= kCutTries || tries_b[j] >= kCutTries) continue;
+        ++tries_a[i], ++tries_b[j];
+        if (linked(from, la[i].box, la[i].point, to, lb[j].box, lb[j].point, a[i].slack_cable, kMaxLinkCuts))
             out.next[i] = j, out.previous[j] = i;
-        } else {
-            out.next[i] = -2, out.previous[j] = -2;  // one try each
-        }
     }
-    for (int& k : out.next) k = std::max(k, -1);
-    for (int& k : out.previous) k = std::max(k, -1);
     return out;
 }
 

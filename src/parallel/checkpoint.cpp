@@ -104,6 +104,8 @@ Checkpoint read_checkpoint(const fs::path& file) {
     } catch (const std::exception& e) {
         fail(file, std::string("the checkpoint cannot be read (") + e.what() + ")");
     }
+    for (const solve::DriveState& s : c.states)  // a search not begun holds no box
+        if (s.fresh && !s.boxes.empty()) fail(file, "the checkpoint is damaged (a search not begun holds boxes)");
     return c;
 }
 

@@ -58,13 +58,15 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
             list.push_back({static_cast<std::uint32_t>(k), *it});
     }
     starts.clear();
-    // Begins fresh instances (the whole domain on top of the list) while the list holds fewer
-    // than `boxes` boxes.
+    // Begins fresh instances while the list holds fewer than `boxes` boxes: their domains go
+    // under the boxes of the instances begun before, the lowest index nearest the top, so the
+    // instances are taken in order.
     auto begin_fresh = [&](std::size_t boxes) {
-        while (list.size() < boxes && !fresh.empty()) {
-            list.push_back({fresh.front(), systems.domain(fresh.front())});
-            fresh.pop_front();
-        }
+        if (list.size() >= boxes || fresh.empty()) return;
+        std::vector<Item> begun;  // in index order
+        for (std::size_t n_list = list.size(); n_list + begun.size() < boxes && !fresh.empty(); fresh.pop_front())
+            begun.push_back({fresh.front(), systems.domain(fresh.front())});
+        list.insert(list.begin(), begun.rbegin(), begun.rend());
     };
     std::map<std::uint64_t, Item> in_flight_items;        // job id -> its box, for checkpoints
     std::map<std::uint64_t, JobRecord> in_flight_records;  // job id -> its trace so far

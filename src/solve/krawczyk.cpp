@@ -439,6 +439,14 @@ Krawczyk::Outcome Krawczyk::step(Box& box, expr::Workspace& w) {
     return unique ? Outcome::Unique : Outcome::Unknown;
 }
 
+std::optional<Box> Krawczyk::image(const Box& box, expr::Workspace& w) {
+    bool excluded = false;
+    if (!krawczyk_image(box, w, excluded, Enclosure::Derivatives) || excluded) return std::nullopt;
+    Box k = box;
+    for (int i = 0; i < n_; ++i) k[i] = K_[i];
+    return k;
+}
+
 bool Krawczyk::proves_unique(const Box& box, expr::Workspace& w) {
     bool excluded = false;
     if (!krawczyk_image(box, w, excluded, Enclosure::Derivatives) || excluded) return false;

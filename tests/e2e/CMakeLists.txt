@@ -109,6 +109,11 @@ else()
   add_test(NAME "e2e mpi: batch of instances same as each alone"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_batch.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${PROJECT_SOURCE_DIR})
   set_tests_properties("e2e mpi: batch of instances same as each alone" PROPERTIES TIMEOUT 900)
+  # A path: branches.csv consistent with solutions.csv and summary.json; list = CSV = mpirun -np 3;
+  # scripts/plot_path.
+  add_test(NAME "e2e mpi: path batch, proved branches and their picture"
+           COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_path.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${PROJECT_SOURCE_DIR})
+  set_tests_properties("e2e mpi: path batch, proved branches and their picture" PROPERTIES TIMEOUT 900)
   # Killed (SIGKILL at seeded moments), signalled (SIGUSR1, SIGINT) and resumed runs of Example 1.
   add_test(NAME "e2e mpi: checkpoint, kill and resume"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_checkpoint.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${PROJECT_SOURCE_DIR})

@@ -152,14 +152,53 @@ TEST_CASE("branch rows: appears and vanishes only where the links prove them, el
     CHECK(sum.unmatched == 0);
     CHECK(sum.stability_changes == 1);
     // An incomplete instance, or an uncertain solution on either side: nothing is proved to end.
-    for (int variant = 0; variant < 2; ++variant) {
+    // So does a solution straddling a bound (it may lie outside, or be listed once for two searches).
+    for (int variant = 0; variant < 3; ++variant) {
         std::vector<std::vector<model::ReportedSolution>> t = s;
+        std::vector<model::SegmentLinks> l = links;
         std::vector<bool> complete = {true, true, true};
         if (variant == 0) complete[2] = false;
-        else t[2].push_back(u), links[1].previous.push_back(-1);
-        rows = io::branch_rows(t, links, complete, sum);
+        else if (variant == 1) t[2].push_back(u), l[1].previous.push_back(-1);
+        else t[2][0].boundary = "tau3>=0;slack3>=0";
+        INFO("variant " << variant);
+        rows = io::branch_rows(t, l, complete, sum);
         CHECK(rows[3].next == "unmatched");
         CHECK(rows[4].previous == "appears");  // segment 0 is still proved
         CHECK(sum.vanishes == 0);
     }
+}
+
+TEST_CASE("two-taut solutions are linked too, each to its nearest on the next point", "[model]") {
+    std::vector<model::Instance> path;
+    std::vector<std::vector<model::ReportedSolution>> solutions;
+    for (int k = 0; k <= 3; ++k) {
+        path.push_back(example2_at({7.5 + 0.02 * k, 10.0, 9.5}));
+        solutions.emplace_back();
+        for (int slack = 0; slack < 3; ++slack) {
+            model::ProblemSpec spec = test::paper_example(2);
+            spec.instance = path.back();
+            spec.slack_cable = slack;
+            for (const model::ReportedSolution& s : test::solve_and_report(spec).solutions) solutions.back().push_back(s);
+        }
+    }
+    REQUIRE(solutions[0].size() >= 6);
+    std::size_t links = 0, inside = 0;
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+        const model::SegmentLinks l = model::link_segment(path[k], solutions[k], path[k + 1], solutions[k + 1]);
+        for (std::size_t i = 0; i < l.next.size(); ++i) {
+            inside += solutions[k][i].boundary.empty();
+            INFO("segment " << k << " solution " << i << " (slack cable " << solutions[k][i].slack_cable + 1 << ")");
+            // On a bound (here the platform hanging on one cable, a tension 0): the proof may fail.
+            if (!solutions[k][i].boundary.empty()) continue;
+            REQUIRE(l.next[i] >= 0);  // 2 cm steps: every one continues
+            ++links;
+            const model::ReportedSolution& there = solutions[k + 1][static_cast<std::size_t>(l.next[i])];
+            CHECK(there.slack_cable == solutions[k][i].slack_cable);
+            const std::vector<double> p(solutions[k][i].point.begin(), solutions[k][i].point.end());
+            for (const model::ReportedSolution& other : solutions[k + 1])
+                if (&other != &there) CHECK(distance(p, other.point) > distance(p, there.point));
+        }
+    }
+    CHECK(links == inside);
+    CHECK(links >= 12);
 }

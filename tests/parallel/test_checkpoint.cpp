@@ -120,6 +120,10 @@ TEST_CASE("a damaged, truncated, foreign or missing checkpoint is refused", "[pa
     CHECK_THROWS_WITH(parallel::read_checkpoint(dir.path / "none"), Catch::Contains("no such file"));
     write_bytes(file, good);
     CHECK_NOTHROW(parallel::read_checkpoint(file));
+    solve::DriveState both = state;  // begun and not begun at once: searched twice if accepted
+    both.fresh = true;
+    parallel::write_checkpoint(file, {"p", "c", {both}});
+    CHECK_THROWS_WITH(parallel::read_checkpoint(file), Catch::Contains("a search not begun holds boxes"));
 }
 
 TEST_CASE("a checkpoint that cannot be written leaves the old one", "[parallel]") {

@@ -94,3 +94,26 @@ def test_plot_map_of_a_batch_result_and_refusal_of_a_single_instance():
     plt.close("all")
     with pytest.raises(ValueError, match="batch"):
         cdpr_dgp.plot_map(cdpr_dgp.solve(robot, [7.5, 10.0, 9.5], tension_max=2.0))
+
+
+def test_plot_path_of_a_path_result_and_refusal_of_a_grid(tmp_path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    with open(os.path.join(CONFIGS, "example2_path.yaml"), encoding="utf-8") as f:
+        text = f.read()
+    head, rest = text.split("    path:", 1)
+    config = tmp_path / "short.yaml"
+    config.write_text(head + "    path: [[7.0, 10.0, 9.0], [7.1, 10.0, 9.0], [7.2, 10.0, 9.0]]\n" + rest[rest.index("search:"):])
+    result = cdpr_dgp.solve(cdpr_dgp.load_config(str(config)))
+    branches = result.branches
+    assert branches is not None and len(branches) == len(result.solutions)
+    assert result.summary["path"]["segments"] == 2
+    linked = [r for r in branches if str(r["next"]).isdigit()]
+    assert len(linked) == result.summary["path"]["links"] > 0
+    fig = cdpr_dgp.plot_path(result)
+    lines = [l for l in fig.axes[0].get_lines() if len(l.get_xdata()) == 2]  # one line per link
+    assert len(lines) == len(linked)
+    plt.close("all")
+    with pytest.raises(ValueError, match="path"):
+        cdpr_dgp.plot_path(cdpr_dgp.solve(cdpr_dgp.load_config(os.path.join(CONFIGS, "example2.yaml"))))

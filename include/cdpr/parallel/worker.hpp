@@ -13,7 +13,7 @@
 
 namespace cdpr::parallel {
 
-inline constexpr std::size_t kKeptSearches = 8;
+inline constexpr std::size_t kKeptSearches = 16;
 
 void run_worker(const boost::mpi::communicator& comm, const solve::SystemSource& systems,
                 const solve::SearchOptions& options);

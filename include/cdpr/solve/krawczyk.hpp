@@ -38,6 +38,9 @@ public:
     Outcome step(interval::Box& box, expr::Workspace& w);
     // The test alone on a given box (for inflation): K(box) ⊂ int(box).
     bool proves_unique(const interval::Box& box, expr::Workspace& w);
+    // K(box) itself, with J(X) (what proves_unique compares), for epsilon-inflation; nullopt when
+    // it cannot be formed (unbounded, singular midpoint matrix) or the box holds no zero.
+    std::optional<interval::Box> image(const interval::Box& box, expr::Workspace& w);
     // For the smear bisector: an enclosure of the slopes S(X, m) over the box of the last step or
     // proves_unique (J(X) there on the path without quadratic terms), row-major, and whether it
     // was bounded.
