@@ -60,7 +60,7 @@ endif()
 install(TARGETS cdpr-dgp)
 install(PROGRAMS scripts/mpirun-cdpr TYPE BIN)
 set(_cdpr_scripts ${CMAKE_INSTALL_DATADIR}/cdpr-dgp/scripts)
-install(PROGRAMS scripts/sweep scripts/plot scripts/plot_poses scripts/plot_map scripts/plot_path scripts/population
+install(PROGRAMS scripts/sweep scripts/plot scripts/plot_poses scripts/plot_map scripts/plot_path scripts/to-parquet scripts/population
                  scripts/trace-model
         DESTINATION ${_cdpr_scripts})
 install(FILES scripts/cdpr_paths.py scripts/equilibrium_check.py scripts/venv_setup.py scripts/requirements.txt

@@ -241,7 +241,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     report.summary.checkpoint_writes = summary.checkpoint_writes;
     report.summary.checkpoint_bytes = summary.checkpoint_bytes;
     report.summary.checkpoint_s = summary.checkpoint_s;
-    summary = report.summary;  // output_files reads report.summary too
+    summary = report.summary;  // write_output_files reads report.summary too
     summary.stopped_by = stop_name(result.stopped_by);
     summary.checkpoint = checkpoint_path.string();
     if (args.resume) summary.resumed_from = args.resume->string();
@@ -249,8 +249,8 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     summary.parallel = parallel_options;
     summary.master_s_per_job = distributed.master_s_per_job;
 
-    for (const auto& [name, text] : io::output_files(config, *problems, report, result))
-        out->write(name, [&](std::ostream& o) { o << text; });
+    io::write_output_files(config, *problems, report, result,
+                           [&](const std::string& name, const std::function<void(std::ostream&)>& body) { out->write(name, body); });
     if (parallel_options.trace && ranks > 1)
         out->write("trace.csv", [&](std::ostream& o) { io::write_trace_csv(o, distributed.trace); });
     summary.total_s = std::chrono::duration<double>(Clock::now() - start).count();

@@ -160,15 +160,8 @@ RunReport report_run(const Config& config, const ProblemCache& problems, solve::
     return out;
 }
 
-std::vector<std::pair<std::string, std::string>> output_files(const Config& config,
-                                                              const ProblemCache& problems, const RunReport& report,
-                                                              const solve::BatchResult& result) {
-    std::vector<std::pair<std::string, std::string>> files;
-    auto add = [&](const char* name, const auto& body) {
-        std::ostringstream o;
-        body(o);
-        files.emplace_back(name, o.str());
-    };
+void write_output_files(const Config& config, const ProblemCache& problems, const RunReport& report,
+                        const solve::BatchResult& result, const FileWriter& add) {
     const std::vector<std::string> names = problems.system(0)->names;
     std::vector<std::vector<interval::Box>> pending;  // a search not begun: its whole domain
     if (!result.complete())
@@ -198,6 +191,16 @@ std::vector<std::pair<std::string, std::string>> output_files(const Config& conf
         if (!result.complete())
             add("pending.csv", [&](std::ostream& o) { write_pending_csv(o, names, pending[0]); });
     }
+}
+
+std::vector<std::pair<std::string, std::string>> output_files(const Config& config, const ProblemCache& problems,
+                                                              const RunReport& report, const solve::BatchResult& result) {
+    std::vector<std::pair<std::string, std::string>> files;
+    write_output_files(config, problems, report, result, [&](const std::string& name, const std::function<void(std::ostream&)>& body) {
+        std::ostringstream o;
+        body(o);
+        files.emplace_back(name, o.str());
+    });
     return files;
 }
 

@@ -11,7 +11,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
 import venv_setup  # noqa: E402
 
-venv_setup.ensure("run_pytest", ["pytest", "numpy", "matplotlib"], sys.argv[1:])
+venv_setup.ensure("run_pytest", ["pytest", "numpy", "matplotlib", "pyarrow"], sys.argv[1:])
 import pytest  # noqa: E402
 
 module_dir, rest = sys.argv[1], sys.argv[2:]

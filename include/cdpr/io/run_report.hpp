@@ -5,6 +5,7 @@
 // to the bit.
 #include <cstdint>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,12 +45,16 @@ struct RunReport {
 RunReport report_run(const Config& config, const ProblemCache& problems, solve::BatchResult& result,
                      const ReportStop& stop);
 
-// The output folder's files but summary.json, as (name, content), in writing order:
-// solutions.csv, instances.csv (batches), branches.csv (paths), families.csv (slack cables),
-// pending.csv (stopped runs).
-std::vector<std::pair<std::string, std::string>> output_files(const Config& config,
-                                                              const ProblemCache& problems, const RunReport& report,
-                                                              const solve::BatchResult& result);
+// Writes the output folder's files but summary.json through `write` (name, body), in writing
+// order: solutions.csv, instances.csv (batches), branches.csv (paths), families.csv (slack
+// cables), pending.csv (stopped runs). The command line writes them straight into the folder, so
+// a large batch's files are never held as text.
+using FileWriter = std::function<void(const std::string& name, const std::function<void(std::ostream&)>& body)>;
+void write_output_files(const Config& config, const ProblemCache& problems, const RunReport& report,
+                        const solve::BatchResult& result, const FileWriter& write);
+// The same files as (name, content) (the Python module's).
+std::vector<std::pair<std::string, std::string>> output_files(const Config& config, const ProblemCache& problems,
+                                                              const RunReport& report, const solve::BatchResult& result);
 
 // summary.json's content, provenance included.
 std::string summary_text(const RunSummary& summary);
