@@ -21,6 +21,7 @@
 #include "cdpr/interval/fp_state.hpp"
 #include "cdpr/io/config.hpp"
 #include "cdpr/io/run_report.hpp"
+#include "cdpr/parallel/rank_stats.hpp"
 #include "cdpr/solve/serial_driver.hpp"
 
 namespace py = pybind11;
@@ -122,6 +123,7 @@ void run_all(Run& run, int workers, const std::atomic<bool>& stop) {
     };
     run.report = io::report_run(run.config, *run.problems, run.result, stop_report);
     run.report.summary.total_s = seconds_since(start);
+    run.report.summary.max_rss_kb = parallel::peak_rss_kb();  // the Python process's, interpreter included
 }
 
 // Runs `body` on a thread of its own, the GIL released, polling Python's signal handlers every

@@ -254,6 +254,8 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     if (parallel_options.trace && ranks > 1)
         out->write("trace.csv", [&](std::ostream& o) { io::write_trace_csv(o, distributed.trace); });
     summary.total_s = std::chrono::duration<double>(Clock::now() - start).count();
+    summary.max_rss_kb = parallel::peak_rss_kb();  // the report included
+    if (!summary.ranks.empty()) summary.ranks[0].max_rss_kb = summary.max_rss_kb;
     out->write("summary.json", [&](std::ostream& o) { o << io::summary_text(summary); });
     out->commit();
 

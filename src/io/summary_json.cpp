@@ -44,6 +44,7 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
                   {"discarded_beyond_cap", run.stats.beyond_cap}};
     j["formulation"] = {{"used", run.formulation}, {"chosen_by", run.formulation_chosen_by}};
     j["time"] = {{"total_s", run.total_s}, {"solve_s", run.solve_s}};
+    if (run.max_rss_kb > 0) j["memory"] = {{"max_rss_mb", static_cast<double>(run.max_rss_kb) / 1024.0}};
     j["domain"] = {{"searched_canonical", box_json(run.names, run.searched_canonical)},
                    {"requested", box_json(run.names, run.requested)}};
     if (run.status != "complete")
@@ -67,7 +68,8 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
                              {"idle_s", r.idle_s},
                              {"cpu_s", r.cpu_s},
                              {"messages_sent", r.messages_sent},
-                             {"bytes_sent", r.bytes_sent}});
+                             {"bytes_sent", r.bytes_sent},
+                             {"max_rss_mb", static_cast<double>(r.max_rss_kb) / 1024.0}});
         j["parallel"] = {{"ranks_total", run.ranks.size()},
                          {"bisections_per_job", run.parallel.bisections_per_job},
                          {"boxes_per_worker", run.parallel.boxes_per_worker},

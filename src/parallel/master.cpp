@@ -239,6 +239,7 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
         out.ranks[st.source()] = s;
     }
     me.cpu_s = process_cpu_seconds() - cpu_at_start;
+    me.max_rss_kb = peak_rss_kb();  // the caller updates it after the report
     solve::BatchResult& batch = out.batch;
     batch.stopped_by = list.empty() && fresh.empty() ? StopReason::None : stopped_by;  // what was out may have finished it
     batch.solve_s = seconds_since(t0);

@@ -92,6 +92,7 @@ void run_worker(const mpi::communicator& comm, const solve::SystemSource& system
         me.bytes_sent += archive.size();
     }
     me.cpu_s = process_cpu_seconds() - cpu_at_start;
+    me.max_rss_kb = peak_rss_kb();
     mpi::packed_oarchive archive(comm);
     ++me.messages_sent;  // this last message included, bytes estimated from a first packing
     archive << me;

@@ -53,7 +53,7 @@ def main():
     check(len(ranks) == K, f"{len(ranks)} entries in ranks, expected {K}")
     if failures or len(ranks) != K:
         ranks = ranks + [{}] * K
-    keys = ["rank", "role", "jobs", "boxes", "busy_s", "idle_s", "cpu_s", "messages_sent", "bytes_sent"]
+    keys = ["rank", "role", "jobs", "boxes", "busy_s", "idle_s", "cpu_s", "messages_sent", "bytes_sent", "max_rss_mb"]
     for i, rk in enumerate(ranks[:K]):
         missing = [k for k in keys if k not in rk]
         check(not missing, f"ranks[{i}] lacks {missing}")
@@ -64,10 +64,15 @@ def main():
         for k in ["busy_s", "idle_s", "cpu_s"]:
             check(isinstance(rk[k], (int, float)) and 0 <= rk[k] <= s["time"]["total_s"] + 1,
                   f"ranks[{i}].{k} is {rk[k]}, total_s {s['time']['total_s']}")
+        # A rank's peak memory: a few MB at least (the program), not more than this machine has.
+        check(isinstance(rk["max_rss_mb"], (int, float)) and 2 < rk["max_rss_mb"] < 64 * 1024,
+              f"ranks[{i}].max_rss_mb is {rk['max_rss_mb']}")
         if i > 0:
             check(rk["jobs"] >= 1 and rk["boxes"] >= 1, f"worker {i} had no work: {rk}")
             check(rk["messages_sent"] == rk["jobs"] + 1, f"worker {i}: {rk['messages_sent']} messages for {rk['jobs']} jobs (one result each, then its stats)")
             check(rk["bytes_sent"] > 0, f"worker {i} sent no bytes")
+    check(ranks[0].get("max_rss_mb") == s.get("memory", {}).get("max_rss_mb"),
+          f"the master's max_rss_mb {ranks[0].get('max_rss_mb')} is not memory.max_rss_mb {s.get('memory')}")
     if not failures:
         master, workers = ranks[0], ranks[1:K]
         boxes = s["stats"]["boxes"]

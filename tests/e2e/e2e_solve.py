@@ -42,6 +42,8 @@ def check_summary(path, n):
     for key in ["total_s", "solve_s"]:
         if not isinstance(s["time"].get(key), (int, float)) or s["time"][key] < 0:
             fail(f"time.{key} missing or negative")
+    if not 2 < s.get("memory", {}).get("max_rss_mb", 0) < 64 * 1024:
+        fail(f"memory.max_rss_mb missing or implausible: {s.get('memory')}")
     for frame in ["searched_canonical", "requested"]:
         box = s["domain"].get(frame, {})
         if list(box) != NAMES or any(len(b) != 2 or b[0] > b[1] for b in box.values()):

@@ -1,6 +1,6 @@
 #pragma once
 // summary.json (schema 2: counts.boundary and counts.verified, csv_schema): what was run, how it ended and how long it took. Top-level keys:
-// schema, csv_schema (of solutions.csv), status, counts, stats, time, domain, checkpoint, config, provenance, pending (only
+// schema, csv_schema (of solutions.csv), status, counts, stats, time, memory, domain, checkpoint, config, provenance, pending (only
 // when a limit or a signal stopped the run), parallel (only when more than one rank ran) and
 // instances (batch runs: one entry per instance; counts, stats and pending are the totals) and
 // path (path batches: the branches' totals).
@@ -71,6 +71,7 @@ struct RunSummary {
     std::vector<parallel::RankStats> ranks;
     parallel::MasterOptions parallel;
     double master_s_per_job = 0.0;
+    std::uint64_t max_rss_kb = 0;            // this process's peak resident size at the end (0: not measured)
     std::vector<InstanceSummary> instances;  // batch runs only
     bool trajectory = false;                 // cables.batch.path: `path` is written
     PathSummary path;
