@@ -35,10 +35,14 @@ def path_from_csv(instances_text, solutions_text, branches_text):
         complete.append(row["status"] == "complete")
         last = rho
     points = {(int(r["instance"]), int(r["id"])): r for r in rows(solutions_text, "solutions.csv", ["instance", "id"])}
-    branch_rows = rows(branches_text, "branches.csv", ["instance", "id", "branch", "previous", "next", "stability"])
+    branch_rows = rows(branches_text, "branches.csv", ["instance", "id", "branch", "previous", "next", "stability", "change"])
+    ids = {(int(r["instance"]), int(r["id"])) for r in branch_rows}
     for r in branch_rows:
-        if (int(r["instance"]), int(r["id"])) not in points:
-            raise ValueError(f"branches.csv: instance {r['instance']} has no solution {r['id']} in solutions.csv")
+        k = int(r["instance"])
+        if (k, int(r["id"])) not in points:
+            raise ValueError(f"branches.csv: instance {k} has no solution {r['id']} in solutions.csv")
+        if r["next"].isdigit() and (k + 1, int(r["next"])) not in ids:
+            raise ValueError(f"branches.csv: instance {k} solution {r['id']} links to a solution {r['next']} that is not there")
     return {"s": s, "complete": complete, "points": points, "rows": branch_rows}
 
 
@@ -64,8 +68,7 @@ def figure(path, y="gz", title=""):
         colour = STABILITY_COLOURS.get(r["stability"], OTHER_COLOUR)
         if r["next"].isdigit():
             j = int(r["next"])
-            after = next(b for b in path["rows"] if int(b["instance"]) == k + 1 and int(b["id"]) == j)
-            same = after["stability"] == r["stability"]
+            same = r["change"] != "stability"
             ax.plot([s[k], s[k + 1]], [value(k, i), value(k + 1, j)], color=colour if same else OTHER_COLOUR,
                     linestyle="-" if same else "--", linewidth=1.6, zorder=2)
         ax.plot(s[k], value(k, i), "o", color=colour, markersize=3.5, zorder=3)

@@ -86,16 +86,31 @@ std::optional<std::pair<Box, std::vector<double>>> middle_root(const Instance& m
     return std::make_pair(*proved, x);
 }
 
-bool linked(const Instance& from, const Box& a, const std::vector<double>& pa, const Instance& to, const Box& b,
-            const std::vector<double>& pb, int slack, int cuts_left) {
-    if (proved_directly(InputFrameCheck(from, to, slack), a, b)) return true;
+// `x` moved `steps` doubles towards `towards` (not at all when equal).
+double nudged(double x, double towards, int steps) {
+    for (int k = 0; k < steps && x != towards; ++k) x = std::nextafter(x, towards);
+    return x;
+}
+
+// A piece of the straight segment between two triples: it lies in the box between `lo` and `hi`
+// (the triples whose constants the piece's equations hold), and roots are certified in `a` at
+// `la` and in `b` at `lb`, both in that box. Proved whole, or cut at the middle triple of la and
+// lb: that double is within an ulp or so of the segment's true point, so each half's box reaches
+// 4 doubles past it and the two halves cover the segment, not a path bent by rounding.
+bool linked(const Instance& base, const std::array<double, 3>& lo, const std::array<double, 3>& hi,
+            const std::array<double, 3>& la, const Box& a, const std::vector<double>& pa,
+            const std::array<double, 3>& lb, const Box& b, const std::vector<double>& pb, int slack, int cuts_left) {
+    if (proved_directly(InputFrameCheck(at_lengths(base, lo), at_lengths(base, hi), slack), a, b)) return true;
     if (cuts_left == 0) return false;
-    std::array<double, 3> mid;
-    for (int i = 0; i < 3; ++i) mid[i] = 0.5 * (from.lengths[i] + to.lengths[i]);
-    const Instance middle = at_lengths(from, mid);
-    const auto m = middle_root(middle, slack, a, pa, b, pb);
-    return m && linked(from, a, pa, middle, m->first, m->second, slack, cuts_left - 1) &&
-           linked(middle, m->first, m->second, to, b, pb, slack, cuts_left - 1);
+    std::array<double, 3> mid, first_end, second_start;
+    for (int i = 0; i < 3; ++i) {
+        mid[i] = 0.5 * (la[i] + lb[i]);
+        first_end[i] = nudged(mid[i], lb[i], 4);
+        second_start[i] = nudged(mid[i], la[i], 4);
+    }
+    const auto m = middle_root(at_lengths(base, mid), slack, a, pa, b, pb);
+    return m && linked(base, lo, first_end, la, a, pa, mid, m->first, m->second, slack, cuts_left - 1) &&
+           linked(base, second_start, hi, mid, m->first, m->second, lb, b, pb, slack, cuts_left - 1);
 }
 
 }  // namespace
@@ -133,7 +148,8 @@ SegmentLinks link_segment(const Instance& from, const std::vector<ReportedSoluti
     for (const auto& [d, i, j] : pairs) {
         if (out.next[i] >= 0 || out.previous[j] >= 0 || tries_a[i] >= kCutTries || tries_b[j] >= kCutTries) continue;
         ++tries_a[i], ++tries_b[j];
-        if (linked(from, la[i].box, la[i].point, to, lb[j].box, lb[j].point, a[i].slack_cable, kMaxLinkCuts))
+        if (linked(from, from.lengths, to.lengths, from.lengths, la[i].box, la[i].point, to.lengths, lb[j].box, lb[j].point,
+                   a[i].slack_cable, kMaxLinkCuts))
             out.next[i] = j, out.previous[j] = i;
     }
     return out;

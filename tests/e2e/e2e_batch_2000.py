@@ -54,11 +54,20 @@ def main():
             f.write(base.replace(single_line, grid) + "checkpoint:\n  interval: 1\n")
         proc = subprocess.Popen([binary, "solve", "killed.yaml", "--out", "killed", "--quiet"], cwd=cwd,
                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        time.sleep(max(2.0, 0.4 * serial_s))
+        checkpoint = os.path.join(cwd, "killed.checkpoint")
+        deadline = time.monotonic() + TIMEOUT_S
+        while not os.path.exists(checkpoint) and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.1)  # the first checkpoint (every second), then about a third of the run
+        time.sleep(0.3 * serial_s)
         proc.send_signal(signal.SIGKILL)
         proc.wait()
-        r = subprocess.run([binary, "solve", "killed.yaml", "--out", "killed", "--quiet", "--resume", "killed.checkpoint"],
+        if proc.returncode != -signal.SIGKILL:
+            failures.append(f"the run to kill ended by itself (exit status {proc.returncode}) before SIGKILL")
+        r = subprocess.run([binary, "solve", "killed.yaml", "--out", "killed", "--resume", "killed.checkpoint"],
                            cwd=cwd, capture_output=True, text=True, timeout=TIMEOUT_S)
+        resuming = next((line for line in r.stdout.splitlines() if line.startswith("cdpr-dgp: resuming from")), "")
+        if " 0 boxes to search" in resuming or "boxes to search" not in resuming:
+            failures.append(f"the checkpoint of the killed run holds no work left: {resuming!r}")
         if r.returncode != 0:
             failures.append(f"resumed after SIGKILL: exit status {r.returncode}: {r.stderr.strip()!r}")
         else:

@@ -5,9 +5,12 @@
 // one root of the user's equations (input_frame_check.hpp, the solutions' taut set) for every
 // length triple between the two, by Krawczyk's test with rho_i^2 and 1/rho_i as intervals. The
 // roots in X then form a closed graph over the segment with one point per triple, so the root
-// moves continuously (J regular all along) from the one to the other. Where X is too wide for
-// the test, the segment is cut at its middle triple, the root there found near the middle of
-// the two (Newton, then certified) and each half proved, down to kMaxLinkCuts levels.
+// moves continuously (J regular all along) from the one to the other. X is grown from the hull
+// of the two enclosures by epsilon-inflation. Where that fails, the segment is cut at its middle
+// triple, the root there found near the middle of the two (Newton, then certified) and each half
+// proved, down to kMaxLinkCuts levels; each half's triples reach a few doubles past the rounded
+// middle, so the halves cover the straight segment. A link says nothing of the tensions'
+// signs between the two: the root may leave the searched set and come back.
 //
 // What the links prove beyond themselves, when both searches are complete and every solution of
 // both triples is certified: a solution at the first triple with no link `vanishes` within the
