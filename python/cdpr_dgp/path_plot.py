@@ -1,7 +1,8 @@
 """Branches along a path batch (cables.batch.path) with matplotlib, shared by scripts/plot_path and
 cdpr_dgp.plot_path: each equilibrium of each instance drawn against the distance along the path,
 the proved links between consecutive instances (branches.csv) as lines, stable and unstable in two
-colours, and the ends of branches marked: appears, vanishes (proved to leave the searched set
+colours (dotted where the proof does not show that the equilibrium stays in the searched set
+along the segment), and the ends of branches marked: appears, vanishes (proved to leave the searched set
 within the segment) and unmatched (no link proved: the branch may go on).
 
 path_from_csv() needs nothing but the standard library; figure() needs matplotlib.
@@ -69,8 +70,9 @@ def figure(path, y="gz", title=""):
         if r["next"].isdigit():
             j = int(r["next"])
             same = r["change"] != "stability"
+            style = ":" if r.get("stays") == "0" else "-" if same else "--"
             ax.plot([s[k], s[k + 1]], [value(k, i), value(k + 1, j)], color=colour if same else OTHER_COLOUR,
-                    linestyle="-" if same else "--", linewidth=1.6, zorder=2)
+                    linestyle=style, linewidth=1.6, zorder=2)
         ax.plot(s[k], value(k, i), "o", color=colour, markersize=3.5, zorder=3)
         for side, word, marker in (("previous", "appears", "^"), ("next", "vanishes", "v")):
             if r[side] == word:
@@ -82,9 +84,10 @@ def figure(path, y="gz", title=""):
     legend = [Line2D([], [], color=STABILITY_COLOURS["stable"], label="stable"),
               Line2D([], [], color=STABILITY_COLOURS["unstable"], label="unstable"),
               Line2D([], [], color=OTHER_COLOUR, linestyle="--", label="stability changes"),
+              Line2D([], [], color="black", linestyle=":", label="may leave the searched set"),
               Line2D([], [], marker="^", linestyle="none", markerfacecolor="none", markeredgecolor="black", label="appears"),
               Line2D([], [], marker="v", linestyle="none", markerfacecolor="none", markeredgecolor="black", label="vanishes"),
               Line2D([], [], marker="x", linestyle="none", color="black", label="unmatched (no link proved)")]
-    fig.legend(handles=legend, loc="lower center", ncol=6, fontsize=8, frameon=False)
+    fig.legend(handles=legend, loc="lower center", ncol=4, fontsize=8, frameon=False)
     ax.set_title(" · ".join(t for t in (title, "proved branches along the path") if t), fontsize=11)
     return fig

@@ -293,7 +293,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
             const io::PathSummary& p = summary.path;
             std::cout << "Path: " << p.branches << (p.branches == 1 ? " branch" : " branches") << " over " << p.segments
                       << (p.segments == 1 ? " segment" : " segments") << ", " << p.links
-                      << (p.links == 1 ? " link" : " links") << " proved; " << p.appears << " appear, " << p.vanishes
+                      << (p.links == 1 ? " link" : " links") << " proved (" << p.links_staying << " staying in the searched set); " << p.appears << " appear, " << p.vanishes
                       << " vanish, " << p.unmatched << " unmatched, " << p.stability_changes << " stability "
                       << (p.stability_changes == 1 ? "change" : "changes") << ", in "
                       << (shown_dir / "branches.csv").string() << ".\n";

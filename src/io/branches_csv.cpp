@@ -46,7 +46,9 @@ std::vector<BranchRow> branch_rows(const std::vector<std::vector<model::Reported
             BranchRow& r = rows[k][i];
             if (l.next[i] >= 0) {
                 r.next = std::to_string(l.next[i] + 1);
+                r.stays = l.stays.size() > i && l.stays[i] ? "1" : "0";
                 ++summary.links;
+                summary.links_staying += r.stays == "1";
                 const model::Stability after = rows[k + 1][static_cast<std::size_t>(l.next[i])].stability;
                 if (decided(r.stability) && decided(after) && after != r.stability) r.change = "stability", ++summary.stability_changes;
             } else {
@@ -72,9 +74,9 @@ std::vector<BranchRow> branch_rows(const std::vector<std::vector<model::Reported
 }
 
 void write_branches_csv(std::ostream& out, const std::vector<BranchRow>& rows) {
-    out << "instance,id,branch,previous,next,stability,change\n";
+    out << "instance,id,branch,previous,next,stays,stability,change\n";
     for (const BranchRow& r : rows)
-        out << r.instance << ',' << r.id << ',' << r.branch << ',' << r.previous << ',' << r.next << ','
+        out << r.instance << ',' << r.id << ',' << r.branch << ',' << r.previous << ',' << r.next << ',' << r.stays << ','
             << model::to_string(r.stability) << ',' << r.change << '\n';
 }
 

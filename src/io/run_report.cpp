@@ -137,9 +137,14 @@ RunReport report_run(const Config& config, const ProblemCache& problems, solve::
         std::vector<model::SegmentLinks> links;
         std::vector<bool> complete;
         for (const InstanceSummary& i : instances) complete.push_back(i.status == "complete");
+        // The searched set as every instance has it: the tension bounds and the user's pose bounds
+        // (the default pose bounds, the spheres' boxes, hold every root: no bound there).
+        interval::Box searched = problems.problem(0)->requested_domain();
+        for (int i = 0; i < 9; ++i)
+            searched[i] = config.spec.domain[i].value_or(interval::Interval::entire());
         for (std::size_t k = 0; k + 1 < out.solutions.size(); ++k)
             links.push_back(model::link_segment(config.instance(k).instance, out.solutions[k],
-                                                config.instance(k + 1).instance, out.solutions[k + 1]));
+                                                config.instance(k + 1).instance, out.solutions[k + 1], searched));
         out.branches = branch_rows(out.solutions, links, complete, summary.path);
         summary.trajectory = true;
     }

@@ -102,6 +102,7 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
         j["path"] = {{"file", "branches.csv"},
                      {"segments", run.path.segments},
                      {"links", run.path.links},
+                     {"links_staying", run.path.links_staying},
                      {"branches", run.path.branches},
                      {"appears", run.path.appears},
                      {"vanishes", run.path.vanishes},

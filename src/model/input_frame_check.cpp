@@ -93,7 +93,7 @@ bool InputFrameCheck::proves_unique(const Box& box) const {
     return krawczyk.proves_unique(box, w);
 }
 
-bool InputFrameCheck::proves_unique_around(const Box& start) const {
+std::optional<Box> InputFrameCheck::proves_unique_around(const Box& start) const {
     const interval::ScopedFpState fp;
     solve::Krawczyk krawczyk(tape_);
     expr::Workspace w;
@@ -101,10 +101,10 @@ bool InputFrameCheck::proves_unique_around(const Box& start) const {
     Box x = start;
     for (int it = 0; it < 12; ++it) {
         const std::optional<Box> k = krawczyk.image(x, w);
-        if (!k) return false;
+        if (!k) return std::nullopt;
         bool inside = true;
         for (std::size_t i = 0; i < x.size() && inside; ++i) inside = x[i].interior_contains((*k)[i]);
-        if (inside) return true;
+        if (inside) return x;
         // Epsilon-inflation: the image (with `start`, which the box must hold), widened by a tenth
         // of each width and a little. (Growing the last box instead widens every coordinate each
         // time, and one that the others feed may then never fit.)
@@ -114,7 +114,7 @@ bool InputFrameCheck::proves_unique_around(const Box& start) const {
             x[i] = {interval::down(h.lo() - r), interval::up(h.hi() + r)};
         }
     }
-    return false;
+    return std::nullopt;
 }
 
 std::optional<Box> InputFrameCheck::verify(const Box& enclosure) const {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -58,9 +59,26 @@ Box widened_hull(const Box& a, const Box& b, double share) {
     return x;
 }
 
-// Krawczyk's test on boxes grown from the hull of the two enclosures (epsilon-inflation).
-bool proved_directly(const InputFrameCheck& segment, const Box& a, const Box& b) {
-    return segment.proves_unique_around(widened_hull(a, b, 0.0));
+// Where a proof's box must lie for the root to stay in the searched set: `searched`, with a
+// slack cable's slot s_j >= 0 in place of its tension.
+Box stay_bounds(const Box& searched, int slack) {
+    Box b = searched;
+    if (slack >= 0) b[9 + slack] = Interval(0.0, std::numeric_limits<double>::infinity());
+    return b;
+}
+
+bool within(const Box& x, const Box& bounds) {
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (!(bounds[i].lo() <= x[i].lo() && x[i].hi() <= bounds[i].hi())) return false;
+    return true;
+}
+
+// Krawczyk's test on boxes grown from the hull of the two enclosures (epsilon-inflation);
+// `stays` becomes false when the proved box leaves `bounds`.
+bool proved_directly(const InputFrameCheck& segment, const Box& a, const Box& b, const Box& bounds, bool& stays) {
+    const std::optional<Box> x = segment.proves_unique_around(widened_hull(a, b, 0.0));
+    if (x && !within(*x, bounds)) stays = false;
+    return x.has_value();
 }
 
 Instance at_lengths(const Instance& in, const std::array<double, 3>& lengths) {
@@ -99,8 +117,9 @@ double nudged(double x, double towards, int steps) {
 // 4 doubles past it and the two halves cover the segment, not a path bent by rounding.
 bool linked(const Instance& base, const std::array<double, 3>& lo, const std::array<double, 3>& hi,
             const std::array<double, 3>& la, const Box& a, const std::vector<double>& pa,
-            const std::array<double, 3>& lb, const Box& b, const std::vector<double>& pb, int slack, int cuts_left) {
-    if (proved_directly(InputFrameCheck(at_lengths(base, lo), at_lengths(base, hi), slack), a, b)) return true;
+            const std::array<double, 3>& lb, const Box& b, const std::vector<double>& pb, int slack, int cuts_left,
+            const Box& bounds, bool& stays) {
+    if (proved_directly(InputFrameCheck(at_lengths(base, lo), at_lengths(base, hi), slack), a, b, bounds, stays)) return true;
     if (cuts_left == 0) return false;
     std::array<double, 3> mid, first_end, second_start;
     for (int i = 0; i < 3; ++i) {
@@ -109,16 +128,16 @@ bool linked(const Instance& base, const std::array<double, 3>& lo, const std::ar
         second_start[i] = nudged(mid[i], la[i], 4);
     }
     const auto m = middle_root(at_lengths(base, mid), slack, a, pa, b, pb);
-    return m && linked(base, lo, first_end, la, a, pa, mid, m->first, m->second, slack, cuts_left - 1) &&
-           linked(base, second_start, hi, mid, m->first, m->second, lb, b, pb, slack, cuts_left - 1);
+    return m && linked(base, lo, first_end, la, a, pa, mid, m->first, m->second, slack, cuts_left - 1, bounds, stays) &&
+           linked(base, second_start, hi, mid, m->first, m->second, lb, b, pb, slack, cuts_left - 1, bounds, stays);
 }
 
 }  // namespace
 
 SegmentLinks link_segment(const Instance& from, const std::vector<ReportedSolution>& a, const Instance& to,
-                          const std::vector<ReportedSolution>& b) {
+                          const std::vector<ReportedSolution>& b, const Box& searched) {
     const interval::ScopedFpState fp;
-    SegmentLinks out{std::vector<int>(a.size(), -1), std::vector<int>(b.size(), -1)};
+    SegmentLinks out{std::vector<int>(a.size(), -1), std::vector<int>(b.size(), -1), std::vector<bool>(a.size(), false)};
     // Candidate pairs, nearest first (largest coordinate difference of the points).
     std::vector<std::tuple<double, int, int>> pairs;
     for (std::size_t i = 0; i < a.size(); ++i)
@@ -141,16 +160,19 @@ SegmentLinks link_segment(const Instance& from, const std::vector<ReportedSoluti
         if (out.next[i] >= 0 || out.previous[j] >= 0) continue;
         std::unique_ptr<InputFrameCheck>& check = segment[a[i].slack_cable];
         if (!check) check = std::make_unique<InputFrameCheck>(from, to, a[i].slack_cable);
-        if (proved_directly(*check, la[i].box, lb[j].box)) out.next[i] = j, out.previous[j] = i;
+        bool stays = true;
+        if (proved_directly(*check, la[i].box, lb[j].box, stay_bounds(searched, a[i].slack_cable), stays))
+            out.next[i] = j, out.previous[j] = i, out.stays[i] = stays;
     }
     constexpr int kCutTries = 2;
     std::vector<int> tries_a(a.size(), 0), tries_b(b.size(), 0);
     for (const auto& [d, i, j] : pairs) {
         if (out.next[i] >= 0 || out.previous[j] >= 0 || tries_a[i] >= kCutTries || tries_b[j] >= kCutTries) continue;
         ++tries_a[i], ++tries_b[j];
+        bool stays = true;
         if (linked(from, from.lengths, to.lengths, from.lengths, la[i].box, la[i].point, to.lengths, lb[j].box, lb[j].point,
-                   a[i].slack_cable, kMaxLinkCuts))
-            out.next[i] = j, out.previous[j] = i;
+                   a[i].slack_cable, kMaxLinkCuts, stay_bounds(searched, a[i].slack_cable), stays))
+            out.next[i] = j, out.previous[j] = i, out.stays[i] = stays;
     }
     return out;
 }

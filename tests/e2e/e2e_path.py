@@ -71,13 +71,16 @@ def main():
             elif k < len(POINTS) - 1 and r["next"] not in ("vanishes", "unmatched"):
                 failures.append(f"instance {k} solution {i}: next {r['next']!r}")
         counted = {"links": links, "branches": len({r["branch"] for r in rows}), "segments": len(POINTS) - 1,
+                   "links_staying": sum(r["stays"] == "1" for r in rows),
                    "appears": sum(r["previous"] == "appears" for r in rows),
                    "vanishes": sum(r["next"] == "vanishes" for r in rows)}
         for key, value in counted.items():
             if path[key] != value:
                 failures.append(f"summary.json path.{key} = {path[key]}, branches.csv says {value}")
-        if links < 30:
-            failures.append(f"only {links} links proved on a fine path of Example 2")
+        if links < 30 or counted["links_staying"] < links - 4:
+            failures.append(f"only {links} links proved on a fine path of Example 2, {counted['links_staying']} staying")
+        if any((r["stays"] != "") != r["next"].isdigit() for r in rows):
+            failures.append("a stays value without a link, or a link without one")
         print(f"  {len(rows)} solutions, {links} links, {counted['branches']} branches; summary {path}")
         serial_text = open(os.path.join(cwd, "serial", "branches.csv"), encoding="utf-8").read()
         for out in ("csv", "mpi"):

@@ -27,8 +27,18 @@ model::Instance example2_at(std::array<double, 3> lengths) {
     return in;
 }
 
-// Newton continuation in `steps` steps from x at `from` to `to`'s lengths (doubles only).
-std::vector<double> continued(const model::Instance& from, const model::Instance& to, std::vector<double> x, int steps) {
+// The box searched on the paper's Example 2: tensions in [0, 2] N, the pose unbounded.
+Box searched_box() {
+    Box b(12);
+    for (int i = 0; i < 12; ++i) b[i] = i < 9 ? Interval::entire() : Interval(0.0, 2.0);
+    return b;
+}
+
+// Newton continuation in `steps` steps from x at `from` to `to`'s lengths (doubles only); the
+// least and the largest tension on the way.
+std::vector<double> continued(const model::Instance& from, const model::Instance& to, std::vector<double> x, int steps,
+                              double* least = nullptr, double* largest = nullptr) {
+    double lo = 1e300, hi = -1e300;
     for (int s = 1; s <= steps; ++s) {
         model::Instance at = from;
         for (int i = 0; i < 3; ++i) at.lengths[i] = from.lengths[i] + (to.lengths[i] - from.lengths[i]) * s / steps;
@@ -38,7 +48,10 @@ std::vector<double> continued(const model::Instance& from, const model::Instance
         Box region(12);
         for (int i = 0; i < 12; ++i) region[i] = {x[i] - 1.0, x[i] + 1.0};
         solve::newton_polish(check.tape(), region, x, w, 30);
+        for (int i = 9; i < 12; ++i) lo = std::min(lo, x[i]), hi = std::max(hi, x[i]);
     }
+    if (least) *least = lo;
+    if (largest) *largest = hi;
     return x;
 }
 
@@ -92,9 +105,9 @@ TEST_CASE("links proved along a path of Example 2 are the branches Newton contin
         spec.instance = path.back();
         solutions.push_back(test::solve_and_report(spec).solutions);
     }
-    std::size_t links = 0;
+    std::size_t links = 0, staying = 0;
     for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-        const model::SegmentLinks l = model::link_segment(path[k], solutions[k], path[k + 1], solutions[k + 1]);
+        const model::SegmentLinks l = model::link_segment(path[k], solutions[k], path[k + 1], solutions[k + 1], searched_box());
         REQUIRE(l.next.size() == solutions[k].size());
         REQUIRE(l.previous.size() == solutions[k + 1].size());
         for (std::size_t i = 0; i < l.next.size(); ++i) {
@@ -103,16 +116,20 @@ TEST_CASE("links proved along a path of Example 2 are the branches Newton contin
             const std::size_t j = static_cast<std::size_t>(l.next[i]);
             CHECK(l.previous[j] == static_cast<int>(i));
             const auto& p = solutions[k][i].point;
-            const std::vector<double> end = continued(path[k], path[k + 1], {p.begin(), p.end()}, 40);
+            double least = 0.0, largest = 0.0;
+            const std::vector<double> end = continued(path[k], path[k + 1], {p.begin(), p.end()}, 40, &least, &largest);
             INFO("segment " << k << ": solution " << i << " -> " << j);
             CHECK(distance(end, solutions[k + 1][j].point) < 1e-6);
+            // A link that stays: the tensions on the way are within [0, 2] N.
+            staying += l.stays[i];
+            if (l.stays[i]) CHECK((least >= 0.0 && largest <= 2.0));
             for (std::size_t other = 0; other < solutions[k + 1].size(); ++other)
                 if (other != j) CHECK(distance(end, solutions[k + 1][other].point) > 1e-3);
             // Two branches are never linked: the solution with each other one alone.
             for (std::size_t other = 0; other < solutions[k + 1].size(); ++other) {
                 if (other == j) continue;
                 const model::SegmentLinks wrong =
-                    model::link_segment(path[k], {solutions[k][i]}, path[k + 1], {solutions[k + 1][other]});
+                    model::link_segment(path[k], {solutions[k][i]}, path[k + 1], {solutions[k + 1][other]}, searched_box());
                 CHECK(wrong.next[0] == -1);
             }
         }
@@ -121,6 +138,7 @@ TEST_CASE("links proved along a path of Example 2 are the branches Newton contin
             for (int n : l.next) CHECK(n >= 0);
     }
     CHECK(links >= 25);
+    CHECK(staying >= links - 2);  // all but those near a tension of 0 or the cap
 }
 
 TEST_CASE("branch rows: appears and vanishes only where the links prove them, else unmatched", "[model]") {
@@ -133,12 +151,15 @@ TEST_CASE("branch rows: appears and vanishes only where the links prove them, el
     flip.stability = model::Stability::Unstable;
     // Instance 0: two solutions; 1: three (the third appears); 2: two (the second vanished before).
     std::vector<std::vector<model::ReportedSolution>> s = {{c, c}, {c, flip, c}, {c, c}};
-    std::vector<model::SegmentLinks> links = {{{0, 1}, {0, 1, -1}}, {{0, -1, 1}, {0, 2}}};
+    std::vector<model::SegmentLinks> links = {{{0, 1}, {0, 1, -1}, {true, false}}, {{0, -1, 1}, {0, 2}, {true, false, true}}};
     io::PathSummary sum;
     std::vector<io::BranchRow> rows = io::branch_rows(s, links, {true, true, true}, sum);
     REQUIRE(rows.size() == 7);
     CHECK(rows[0].previous.empty());
     CHECK(rows[0].next == "1");
+    CHECK(rows[0].stays == "1");
+    CHECK(rows[1].stays == "0");
+    CHECK(rows[3].stays.empty());  // no link
     CHECK(rows[1].change == "stability");  // stable -> unstable along the link
     CHECK(rows[4].previous == "appears");
     CHECK(rows[3].next == "vanishes");
@@ -147,6 +168,7 @@ TEST_CASE("branch rows: appears and vanishes only where the links prove them, el
     CHECK(rows[2].branch == 1);
     CHECK(sum.branches == 3);
     CHECK(sum.links == 4);
+    CHECK(sum.links_staying == 3);
     CHECK(sum.appears == 1);
     CHECK(sum.vanishes == 1);
     CHECK(sum.unmatched == 0);
@@ -184,7 +206,7 @@ TEST_CASE("two-taut solutions are linked too, each to its nearest on the next po
     REQUIRE(solutions[0].size() >= 6);
     std::size_t links = 0, inside = 0;
     for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-        const model::SegmentLinks l = model::link_segment(path[k], solutions[k], path[k + 1], solutions[k + 1]);
+        const model::SegmentLinks l = model::link_segment(path[k], solutions[k], path[k + 1], solutions[k + 1], searched_box());
         for (std::size_t i = 0; i < l.next.size(); ++i) {
             inside += solutions[k][i].boundary.empty();
             INFO("segment " << k << " solution " << i << " (slack cable " << solutions[k][i].slack_cable + 1 << ")");

@@ -17,6 +17,8 @@ CONFIGS = os.path.join(HERE, "..", "..", "configs")
 
 
 def same(csv_value, value):
+    if value is None:  # an empty number (branches.csv's stays without a link)
+        return csv_value == ""
     if isinstance(value, float):
         x = float(csv_value)
         return (math.isnan(x) and math.isnan(value)) or x == value

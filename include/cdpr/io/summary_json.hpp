@@ -41,6 +41,7 @@ struct InstanceSummary {
 // unmatched: no link proved, counted per side) and stability changes along a link.
 struct PathSummary {
     std::size_t segments = 0, links = 0, branches = 0;
+    std::size_t links_staying = 0;  // links whose proof stays in the searched set (branches.csv `stays`)
     std::size_t appears = 0, vanishes = 0, unmatched = 0;
     std::size_t stability_changes = 0;
 };

@@ -39,10 +39,10 @@ public:
     // Krawczyk's test on the box as given: exactly one root in it (for every length triple of a
     // segment's check).
     bool proves_unique(const interval::Box& box) const;
-    // The same on boxes grown from `start` by epsilon-inflation (each the hull of the last and
-    // its Krawczyk image, widened by a tenth): true when one of them, which holds `start`, was
-    // proved to hold exactly one root.
-    bool proves_unique_around(const interval::Box& start) const;
+    // The same on boxes grown from `start` by epsilon-inflation (each the hull of `start` and the
+    // last one's Krawczyk image, widened by a tenth): the first of them proved to hold exactly one
+    // root (it holds `start`), or nothing.
+    std::optional<interval::Box> proves_unique_around(const interval::Box& start) const;
 
     const expr::Tape& tape() const { return tape_; }
 

@@ -9,8 +9,9 @@
 // of the two enclosures by epsilon-inflation. Where that fails, the segment is cut at its middle
 // triple, the root there found near the middle of the two (Newton, then certified) and each half
 // proved, down to kMaxLinkCuts levels; each half's triples reach a few doubles past the rounded
-// middle, so the halves cover the straight segment. A link says nothing of the tensions'
-// signs between the two: the root may leave the searched set and come back.
+// middle, so the halves cover the straight segment. A link alone says nothing of the tensions
+// between the two (the root may leave the searched set and come back); `stays` says when the
+// proof's boxes show it does not.
 //
 // What the links prove beyond themselves, when both searches are complete and every solution of
 // both triples is certified: a solution at the first triple with no link `vanishes` within the
@@ -30,11 +31,16 @@ inline constexpr int kMaxLinkCuts = 4;  // a segment is cut into at most 2^4 pie
 struct SegmentLinks {
     std::vector<int> next;      // per solution of the first triple: the index at the second, or -1
     std::vector<int> previous;  // per solution of the second: the index at the first, or -1
+    // Per solution of the first triple with a link: whether every box of its proof lies in
+    // `searched` (its pose bounds and tensions; a slack cable's s_j >= 0), so the equilibrium
+    // stays in the searched set all along the segment.
+    std::vector<bool> stays;
 };
 
 // `from` and `to`: the robot at two consecutive length triples; `a`, `b`: their solutions (input
-// frame). Only certified solutions of one taut set are linked.
+// frame); `searched`: the box searched (input frame, the all-taut problem's: pose bounds, tension
+// bounds in N). Only certified solutions of one taut set are linked.
 SegmentLinks link_segment(const Instance& from, const std::vector<ReportedSolution>& a, const Instance& to,
-                          const std::vector<ReportedSolution>& b);
+                          const std::vector<ReportedSolution>& b, const interval::Box& searched);
 
 }  // namespace cdpr::model
