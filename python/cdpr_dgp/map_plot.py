@@ -16,25 +16,28 @@ import math
 NAMES = ("rho1", "rho2", "rho3")
 
 
+def read_csv_rows(text, name, required):
+    """The rows of a CSV file's text as dicts; ValueError naming the file when a column of
+    `required` is missing (shared with path_plot)."""
+    reader = csv.DictReader(io.StringIO(text))
+    missing = [c for c in required if c not in (reader.fieldnames or [])]
+    if missing:
+        raise ValueError(f"{name}: missing columns {missing}")
+    return list(reader)
+
+
 def instances_from_csv(instances_text, solutions_text, slack):
     """The instances of a batch run from the texts of its instances.csv and solutions.csv (the
     stable count from the latter's stability column). ValueError on a missing column or value."""
-    def rows(text, name, required):
-        reader = csv.DictReader(io.StringIO(text))
-        missing = [c for c in required if c not in (reader.fieldnames or [])]
-        if missing:
-            raise ValueError(f"{name}: missing columns {missing}")
-        return list(reader)
-
     taut_columns = [f"taut{s}" for s in ("123", "23", "13", "12")] if slack else []
     instances = {}
-    for row in rows(instances_text, "instances.csv", ["instance", "rho1", "rho2", "rho3", "status", "solutions"] + taut_columns):
+    for row in read_csv_rows(instances_text, "instances.csv", ["instance", "rho1", "rho2", "rho3", "status", "solutions"] + taut_columns):
         inst = {"rho": [float(row[n]) for n in NAMES], "status": row["status"], "solutions": int(row["solutions"]),
                 "stable": 0}
         if slack:
             inst["taut"] = {c[4:]: int(row[c]) for c in taut_columns}
         instances[int(row["instance"])] = inst
-    for row in rows(solutions_text, "solutions.csv", ["instance", "stability"]):
+    for row in read_csv_rows(solutions_text, "solutions.csv", ["instance", "stability"]):
         k = int(row["instance"])
         if k not in instances:
             raise ValueError(f"solutions.csv: instance {k} is not in instances.csv")

@@ -7,9 +7,12 @@ within the segment) and unmatched (no link proved: the branch may go on).
 
 path_from_csv() needs nothing but the standard library; figure() needs matplotlib.
 """
-import csv
-import io
 import math
+
+try:  # in the package
+    from .map_plot import read_csv_rows
+except ImportError:  # loaded by scripts/plot_path from its file, map_plot.py beside it
+    from map_plot import read_csv_rows
 
 STABILITY_COLOURS = {"stable": "tab:blue", "unstable": "tab:red"}
 OTHER_COLOUR = "0.55"
@@ -19,14 +22,7 @@ def path_from_csv(instances_text, solutions_text, branches_text):
     """A dict with `s` (per instance, the distance along the path in length space, m), `complete`
     (per instance), `points` ({(instance, id): solutions.csv row}) and `rows` (branches.csv).
     ValueError on a missing column or a row that names no solution."""
-    def rows(text, name, required):
-        reader = csv.DictReader(io.StringIO(text))
-        missing = [c for c in required if c not in (reader.fieldnames or [])]
-        if missing:
-            raise ValueError(f"{name}: missing columns {missing}")
-        return list(reader)
-
-    instances = rows(instances_text, "instances.csv", ["instance", "rho1", "rho2", "rho3", "status"])
+    instances = read_csv_rows(instances_text, "instances.csv", ["instance", "rho1", "rho2", "rho3", "status"])
     if len(instances) < 2:
         raise ValueError("instances.csv: a path has at least 2 instances")
     s, complete, last = [], [], None
@@ -35,8 +31,8 @@ def path_from_csv(instances_text, solutions_text, branches_text):
         s.append(0.0 if last is None else s[-1] + math.dist(rho, last))
         complete.append(row["status"] == "complete")
         last = rho
-    points = {(int(r["instance"]), int(r["id"])): r for r in rows(solutions_text, "solutions.csv", ["instance", "id"])}
-    branch_rows = rows(branches_text, "branches.csv", ["instance", "id", "branch", "previous", "next", "stability", "change"])
+    points = {(int(r["instance"]), int(r["id"])): r for r in read_csv_rows(solutions_text, "solutions.csv", ["instance", "id"])}
+    branch_rows = read_csv_rows(branches_text, "branches.csv", ["instance", "id", "branch", "previous", "next", "stability", "change"])
     ids = {(int(r["instance"]), int(r["id"])) for r in branch_rows}
     for r in branch_rows:
         k = int(r["instance"])

@@ -64,7 +64,7 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
     auto begin_fresh = [&](std::size_t boxes) {
         if (list.size() >= boxes || fresh.empty()) return;
         std::vector<Item> begun;  // in index order
-        for (std::size_t n_list = list.size(); n_list + begun.size() < boxes && !fresh.empty(); fresh.pop_front())
+        for (; list.size() + begun.size() < boxes && !fresh.empty(); fresh.pop_front())
             begun.push_back({fresh.front(), systems.domain(fresh.front())});
         list.insert(list.begin(), begun.rbegin(), begun.rend());
     };

@@ -257,7 +257,7 @@ TEST_CASE("Job, Result and RankStats survive binary and text archives unchanged"
     uncertain.residual = 6.02214076e-23;
     result.solutions.push_back(uncertain);
     REQUIRE(result.solutions.size() >= 3);
-    parallel::RankStats stats{3, 11, 12345, 1.5, 0.25, 1.75, 12, 98765};
+    parallel::RankStats stats{3, 11, 12345, 1.5, 0.25, 1.75, 12, 98765, 4321};
 
     SECTION("binary archives") {
         const auto j = round_trip<boost::archive::binary_oarchive, boost::archive::binary_iarchive>(job);
@@ -287,6 +287,7 @@ TEST_CASE("Job, Result and RankStats survive binary and text archives unchanged"
         CHECK(s.cpu_s == 1.75);
         CHECK(s.messages_sent == 12);
         CHECK(s.bytes_sent == 98765);
+        CHECK(s.max_rss_kb == 4321);
     }
     SECTION("text archives") {
         const auto j = round_trip<boost::archive::text_oarchive, boost::archive::text_iarchive>(job);
