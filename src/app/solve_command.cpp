@@ -261,7 +261,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
 
     const std::size_t total = summary.certified + summary.uncertain;
     if (!args.quiet) {
-        if (config.batch) print_instance_table(std::cout, summary.instances);
+        if (config.batch) print_instance_table(std::cout, summary.instances, summary.instance_count);
         else if (!solutions[0].empty()) print_solution_table(std::cout, solutions[0], args.wide);
         else if (result.complete())
             std::cout << "No equilibrium: the whole domain was searched and holds no solution with tensions "

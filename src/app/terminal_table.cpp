@@ -58,7 +58,8 @@ void print_solution_table(std::ostream& out, const std::vector<model::ReportedSo
     }
 }
 
-void print_instance_table(std::ostream& out, const std::vector<io::InstanceSummary>& instances, std::size_t rows) {
+void print_instance_table(std::ostream& out, const std::vector<io::InstanceSummary>& instances, std::size_t count,
+                          std::size_t rows) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "%8s %9s %9s %9s  %-11s %9s %9s %9s %10s", "instance", "rho1", "rho2", "rho3",
                   "status", "solutions", "certified", "uncertain", "boxes");
@@ -70,7 +71,7 @@ void print_instance_table(std::ostream& out, const std::vector<io::InstanceSumma
                       static_cast<unsigned long long>(i.boxes));
         out << buf << '\n';
     }
-    if (instances.size() > rows) out << "... and " << instances.size() - rows << " more instances (instances.csv)\n";
+    if (count > rows) out << "... and " << count - rows << " more instances (instances.csv)\n";
 }
 
 }  // namespace cdpr::app

@@ -15,6 +15,8 @@ namespace cdpr::app {
 void print_solution_table(std::ostream& out, const std::vector<model::ReportedSolution>& solutions, bool wide = false);
 // A batch run: one row per instance (lengths, status, solution counts, boxes), at most `rows`
 // rows (then a line saying how many more are in instances.csv).
-void print_instance_table(std::ostream& out, const std::vector<io::InstanceSummary>& instances, std::size_t rows = 50);
+// The first `rows` of `instances` (the first of `count`).
+void print_instance_table(std::ostream& out, const std::vector<io::InstanceSummary>& instances, std::size_t count,
+                          std::size_t rows = 50);
 
 }  // namespace cdpr::app

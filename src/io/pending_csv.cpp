@@ -25,23 +25,23 @@ void write_pending_csv(std::ostream& out, const std::vector<std::string>& names,
     for (const interval::Box& b : boxes) write_box(out, b);
 }
 
-void write_batch_pending_csv(std::ostream& out, const std::vector<std::string>& names,
-                             const std::vector<std::vector<interval::Box>>& boxes) {
+void write_batch_pending_csv(std::ostream& out, const std::vector<std::string>& names, std::size_t count,
+                             const BoxesOf& boxes) {
     out << "instance,";
     write_header(out, names);
-    for (std::size_t k = 0; k < boxes.size(); ++k)
-        for (const interval::Box& b : boxes[k]) {
+    for (std::size_t k = 0; k < count; ++k)
+        for (const interval::Box& b : boxes(k)) {
             out << k << ',';
             write_box(out, b);
         }
 }
 
-void write_sub_problem_pending_csv(std::ostream& out, const std::vector<std::string>& names,
-                                   const std::vector<std::vector<interval::Box>>& boxes, bool batch) {
+void write_sub_problem_pending_csv(std::ostream& out, const std::vector<std::string>& names, std::size_t count,
+                                   const BoxesOf& boxes, bool batch) {
     out << (batch ? "instance,taut," : "taut,");
     write_header(out, names);
-    for (std::size_t p = 0; p < boxes.size(); ++p)
-        for (const interval::Box& b : boxes[p]) {
+    for (std::size_t p = 0; p < count; ++p)
+        for (const interval::Box& b : boxes(p)) {
             if (batch) out << p / 4 << ',';
             out << kTautSets[p % 4] << ',';
             write_box(out, b);

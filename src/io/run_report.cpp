@@ -52,6 +52,63 @@ const char* limit_name(solve::StopReason r) {
 
 }  // namespace
 
+std::optional<std::vector<model::ReportedSolution>> report_search(const Config& config, const ProblemCache& problems,
+                                                                  std::size_t k, const std::vector<solve::Solution>& found,
+                                                                  const model::LiftStop& stop) {
+    std::vector<model::ReportedSolution> reported;
+    if (found.empty()) return reported;  // no solutions, no lift (and no problem built)
+    // Built again if need be: a large batch keeps a few problems only.
+    const std::shared_ptr<const model::DgpProblem> problem = problems.problem(k);
+    const std::optional<std::vector<solve::Solution>> lifted =
+        stop ? problem->lift_until(found, config.options, stop) : problem->lift(found, config.options);
+    if (!lifted) return std::nullopt;
+    for (const solve::Solution& s : *lifted) {
+        if (stop && stop(0)) return std::nullopt;
+        if (std::optional<model::ReportedSolution> rep = problem->report(s)) reported.push_back(*rep);
+    }
+    return reported;
+}
+
+void add_search(const Config& config, std::size_t k, const solve::DriveResult& r,
+                const std::vector<model::ReportedSolution>& reported, InstanceReport& into) {
+    const std::size_t per = config.problems_per_instance();
+    into.solutions.insert(into.solutions.end(), reported.begin(), reported.end());
+    InstanceSummary& i = into.summary;
+    if (k % per == 0) {
+        i.lengths = config.lengths[k / per];
+        i.status = status_name(r.stopped_by);
+    } else if (r.stopped_by != solve::StopReason::None && i.status == "complete") {
+        i.status = status_name(r.stopped_by);
+    }
+    i.boxes += r.stats.boxes;
+    i.pending_boxes += r.pending_count();
+}
+
+void finish_instance(const Config& config, std::size_t instance, InstanceReport& into) {
+    if (config.problems_per_instance() > 1) merge_border_duplicates(into.solutions);
+    sort_by_point(into.solutions);
+    InstanceSummary& i = into.summary;
+    for (const model::ReportedSolution& s : into.solutions) {
+        (s.status == solve::SolutionStatus::Certified ? i.certified : i.uncertain)++;
+        if (!s.boundary.empty()) ++i.boundary;
+        if (s.verified) ++i.verified;
+        ++i.by_taut[static_cast<std::size_t>(s.slack_cable + 1)];
+    }
+    if (config.slack_cables) {  // closed form: no search, nothing to stop
+        into.families = model::one_taut_families(config.instance(instance).instance);
+        for (const model::OneTautFamily& f : into.families) i.family_arcs += std::max<std::size_t>(1, f.arcs.size());
+    }
+}
+
+void add_to_totals(const InstanceSummary& i, RunSummary& summary) {
+    summary.certified += i.certified;
+    summary.uncertain += i.uncertain;
+    summary.boundary += i.boundary;
+    summary.verified += i.verified;
+    for (std::size_t t = 0; t < 4; ++t) summary.by_taut[t] += i.by_taut[t];
+    summary.family_arcs += i.family_arcs;
+}
+
 RunReport report_run(const Config& config, const ProblemCache& problems, solve::BatchResult& result,
                      const ReportStop& stop) {
     RunReport out;
@@ -68,71 +125,29 @@ RunReport report_run(const Config& config, const ProblemCache& problems, solve::
     const std::size_t per = config.problems_per_instance();
     out.solutions.resize(config.lengths.size());
     std::vector<InstanceSummary> instances(config.lengths.size());
+    InstanceReport current;
     for (std::size_t k = 0; k < problems.size(); ++k) {
         solve::DriveResult& r = result.instances[k];
-        std::vector<model::ReportedSolution> reported;
         lifting = k;
-        std::optional<std::vector<solve::Solution>> lifted;
-        // Built again if need be (a large batch keeps a few problems only); no solutions, no lift.
-        std::shared_ptr<const model::DgpProblem> problem;
-        if (!out.report_stopped && !r.solutions.empty()) problem = problems.problem(k);
+        std::optional<std::vector<model::ReportedSolution>> reported;
         if (!out.report_stopped) {
             instance_boxes = 0;
-            lifted = r.solutions.empty() ? std::vector<solve::Solution>{}
-                     : search_complete   ? problem->lift_until(r.solutions, config.options, stop_lift)
-                                         : problem->lift(r.solutions, config.options);
-            out.report_stopped = !lifted;
+            // After a complete search the lift obeys `stop`; after a stopped one it is not stoppable.
+            reported = report_search(config, problems, k, r.solutions, search_complete ? stop_lift : model::LiftStop{});
+            out.report_stopped = !reported;
             lift_boxes += instance_boxes;
         }
-        for (std::size_t j = 0; !out.report_stopped && j < lifted->size(); ++j) {
-            if (search_complete && stop_lift(0)) out.report_stopped = true;
-            else if (std::optional<model::ReportedSolution> rep = problem->report((*lifted)[j]))
-                reported.push_back(*rep);
-        }
-        if (out.report_stopped) {  // this search's solutions are not all reported
-            r.stopped_by = result.stopped_by;
-            reported.clear();
-        }
-        // Instance k / per gathers its searches (one, or four with slack cables).
-        std::vector<model::ReportedSolution>& all = out.solutions[k / per];
-        all.insert(all.end(), reported.begin(), reported.end());
-        InstanceSummary& i = instances[k / per];
-        if (k % per == 0) {
-            i.lengths = config.lengths[k / per];
-            i.status = status_name(r.stopped_by);
-        } else if (r.stopped_by != solve::StopReason::None && i.status == "complete") {
-            i.status = status_name(r.stopped_by);
-        }
-        i.boxes += r.stats.boxes;
-        i.pending_boxes += r.pending_count();
+        if (out.report_stopped) r.stopped_by = result.stopped_by;  // this search's solutions are not all reported
+        add_search(config, k, r, reported.value_or(std::vector<model::ReportedSolution>{}), current);
         if (k % per != per - 1) continue;
-        // The instance's last search: its solutions, border duplicates merged, counted.
-        if (per > 1) merge_border_duplicates(all);
-        sort_by_point(all);
-        for (const model::ReportedSolution& s : all) {
-            (s.status == solve::SolutionStatus::Certified ? i.certified : i.uncertain)++;
-            if (!s.boundary.empty()) ++i.boundary;
-            if (s.verified) ++i.verified;
-            ++i.by_taut[static_cast<std::size_t>(s.slack_cable + 1)];
-        }
+        finish_instance(config, k / per, current);  // the instance's last search
+        out.solutions[k / per] = std::move(current.solutions);
+        instances[k / per] = current.summary;
+        if (config.slack_cables) out.families.push_back(std::move(current.families));
+        current = {};
     }
-    for (const InstanceSummary& i : instances) {
-        summary.certified += i.certified;
-        summary.uncertain += i.uncertain;
-        summary.boundary += i.boundary;
-        summary.verified += i.verified;
-        for (std::size_t t = 0; t < 4; ++t) summary.by_taut[t] += i.by_taut[t];
-    }
+    for (const InstanceSummary& i : instances) add_to_totals(i, summary);
     summary.slack_cables = config.slack_cables;
-    if (config.slack_cables) {  // closed form: no search, nothing to stop
-        for (std::size_t k = 0; k < config.lengths.size(); ++k) {
-            out.families.push_back(model::one_taut_families(config.instance(k).instance));
-            std::size_t arcs = 0;
-            for (const model::OneTautFamily& f : out.families.back()) arcs += std::max<std::size_t>(1, f.arcs.size());
-            instances[k].family_arcs = arcs;
-            summary.family_arcs += arcs;
-        }
-    }
     if (config.trajectory) {  // links between consecutive instances, where both were reported
         std::vector<model::SegmentLinks> links;
         std::vector<bool> complete;
@@ -148,7 +163,7 @@ RunReport report_run(const Config& config, const ProblemCache& problems, solve::
         out.branches = branch_rows(out.solutions, links, complete, summary.path);
         summary.trajectory = true;
     }
-    if (config.batch) summary.instances = instances;
+    if (config.batch) summary.instance_count = instances.size(), summary.instances = std::move(instances);
     const std::shared_ptr<const model::DgpProblem> first = problems.problem(0);
     summary.status = status_name(result.stopped_by);
     summary.stopped_in = out.report_stopped ? "report" : "search";
@@ -167,35 +182,36 @@ RunReport report_run(const Config& config, const ProblemCache& problems, solve::
 
 void write_output_files(const Config& config, const ProblemCache& problems, const RunReport& report,
                         const solve::BatchResult& result, const FileWriter& add) {
-    const std::vector<std::string> names = problems.system(0)->names;
-    std::vector<std::vector<interval::Box>> pending;  // a search not begun: its whole domain
-    if (!result.complete())
-        for (std::size_t k = 0; k < result.instances.size(); ++k)
-            pending.push_back(result.instances[k].fresh ? std::vector{problems.domain(k)} : result.instances[k].pending);
+    if (config.batch) {
+        add("solutions.csv", [&](std::ostream& o) { write_batch_solutions_csv(o, report.solutions, config.lengths); });
+        add("instances.csv", [&](std::ostream& o) { write_instances_csv(o, report.summary.instances, config.slack_cables); });
+        if (config.trajectory) add("branches.csv", [&](std::ostream& o) { write_branches_csv(o, report.branches); });
+    } else {
+        add("solutions.csv", [&](std::ostream& o) { write_solutions_csv(o, report.solutions[0]); });
+    }
     if (config.slack_cables) {
-        if (config.batch) {
-            add("solutions.csv", [&](std::ostream& o) { write_batch_solutions_csv(o, report.solutions, config.lengths); });
-            add("instances.csv", [&](std::ostream& o) { write_instances_csv(o, report.summary.instances, true); });
-            if (config.trajectory) add("branches.csv", [&](std::ostream& o) { write_branches_csv(o, report.branches); });
-        } else {
-            add("solutions.csv", [&](std::ostream& o) { write_solutions_csv(o, report.solutions[0]); });
-        }
         std::vector<model::Instance> instances;
         for (std::size_t k = 0; k < config.lengths.size(); ++k) instances.push_back(config.instance(k).instance);
         add("families.csv", [&](std::ostream& o) { write_families_csv(o, report.families, instances, config.batch); });
-        if (!result.complete())
-            add("pending.csv", [&](std::ostream& o) { write_sub_problem_pending_csv(o, names, pending, config.batch); });
-    } else if (config.batch) {
-        add("solutions.csv", [&](std::ostream& o) { write_batch_solutions_csv(o, report.solutions, config.lengths); });
-        add("instances.csv", [&](std::ostream& o) { write_instances_csv(o, report.summary.instances); });
-        if (config.trajectory) add("branches.csv", [&](std::ostream& o) { write_branches_csv(o, report.branches); });
-        if (!result.complete())
-            add("pending.csv", [&](std::ostream& o) { write_batch_pending_csv(o, names, pending); });
-    } else {
-        add("solutions.csv", [&](std::ostream& o) { write_solutions_csv(o, report.solutions[0]); });
-        if (!result.complete())
-            add("pending.csv", [&](std::ostream& o) { write_pending_csv(o, names, pending[0]); });
     }
+    write_pending_file(config, problems, result, add);
+}
+
+void write_pending_file(const Config& config, const ProblemCache& problems, const solve::BatchResult& result,
+                        const FileWriter& add) {
+    if (result.complete()) return;
+    const std::vector<std::string> names = problems.system(0)->names;
+    const BoxesOf boxes = [&](std::size_t k) {  // a search not begun: its whole domain
+        const solve::DriveResult& r = result.instances[k];
+        return r.fresh ? std::vector{problems.domain(k)} : r.pending;
+    };
+    const std::size_t n = result.instances.size();
+    if (config.slack_cables)
+        add("pending.csv", [&](std::ostream& o) { write_sub_problem_pending_csv(o, names, n, boxes, config.batch); });
+    else if (config.batch)
+        add("pending.csv", [&](std::ostream& o) { write_batch_pending_csv(o, names, n, boxes); });
+    else
+        add("pending.csv", [&](std::ostream& o) { write_pending_csv(o, names, boxes(0)); });
 }
 
 std::vector<std::pair<std::string, std::string>> output_files(const Config& config, const ProblemCache& problems,

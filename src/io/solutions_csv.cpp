@@ -57,15 +57,21 @@ void write_solutions_csv(std::ostream& out, std::vector<model::ReportedSolution>
 
 void write_batch_solutions_csv(std::ostream& out, const std::vector<std::vector<model::ReportedSolution>>& solutions,
                                const std::vector<std::array<double, 3>>& lengths) {
-    out << "instance,rho1,rho2,rho3," << solutions_csv_header() << '\n';
+    write_batch_solutions_header(out);
     for (std::size_t i = 0; i < solutions.size(); ++i) {
         std::vector<model::ReportedSolution> sorted = solutions[i];
         sort_by_point(sorted);
-        for (std::size_t k = 0; k < sorted.size(); ++k) {
-            out << i << ',' << csv_number(lengths[i][0]) << ',' << csv_number(lengths[i][1]) << ','
-                << csv_number(lengths[i][2]) << ',';
-            write_row(out, k + 1, sorted[k]);
-        }
+        write_instance_solutions(out, i, lengths[i], sorted);
+    }
+}
+
+void write_batch_solutions_header(std::ostream& out) { out << "instance,rho1,rho2,rho3," << solutions_csv_header() << '\n'; }
+
+void write_instance_solutions(std::ostream& out, std::size_t instance, const std::array<double, 3>& lengths,
+                              const std::vector<model::ReportedSolution>& sorted) {
+    for (std::size_t k = 0; k < sorted.size(); ++k) {
+        out << instance << ',' << csv_number(lengths[0]) << ',' << csv_number(lengths[1]) << ',' << csv_number(lengths[2]) << ',';
+        write_row(out, k + 1, sorted[k]);
     }
 }
 

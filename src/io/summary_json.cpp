@@ -77,7 +77,9 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
                          {"master_s_per_job", run.master_s_per_job},
                          {"ranks", ranks}};
     }
-    if (!run.instances.empty()) {
+    if (run.instance_count > 0 && run.instances.size() < run.instance_count) {
+        j["instances"] = {{"count", run.instance_count}, {"file", "instances.csv"}};
+    } else if (!run.instances.empty()) {
         nlohmann::ordered_json list = nlohmann::ordered_json::array();
         for (std::size_t k = 0; k < run.instances.size(); ++k) {
             const InstanceSummary& i = run.instances[k];
@@ -114,19 +116,24 @@ nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::order
 }
 
 void write_instances_csv(std::ostream& out, const std::vector<InstanceSummary>& instances, bool slack_cables) {
+    write_instances_header(out, slack_cables);
+    for (std::size_t k = 0; k < instances.size(); ++k) write_instance_row(out, k, instances[k], slack_cables);
+}
+
+void write_instances_header(std::ostream& out, bool slack_cables) {
     out << "instance,rho1,rho2,rho3,status,solutions,certified,uncertain,boxes,pending_boxes";
     if (slack_cables)
         for (const char* t : kTautSets) out << ",taut" << t;
     out << '\n';
-    for (std::size_t k = 0; k < instances.size(); ++k) {
-        const InstanceSummary& i = instances[k];
-        out << k << ',' << csv_number(i.lengths[0]) << ',' << csv_number(i.lengths[1]) << ',' << csv_number(i.lengths[2])
-            << ',' << i.status << ',' << i.certified + i.uncertain << ',' << i.certified << ',' << i.uncertain << ','
-            << i.boxes << ',' << i.pending_boxes;
-        if (slack_cables)
-            for (std::size_t n : i.by_taut) out << ',' << n;
-        out << '\n';
-    }
+}
+
+void write_instance_row(std::ostream& out, std::size_t k, const InstanceSummary& i, bool slack_cables) {
+    out << k << ',' << csv_number(i.lengths[0]) << ',' << csv_number(i.lengths[1]) << ',' << csv_number(i.lengths[2]) << ','
+        << i.status << ',' << i.certified + i.uncertain << ',' << i.certified << ',' << i.uncertain << ',' << i.boxes << ','
+        << i.pending_boxes;
+    if (slack_cables)
+        for (std::size_t n : i.by_taut) out << ',' << n;
+    out << '\n';
 }
 
 }  // namespace cdpr::io

@@ -49,6 +49,10 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
     std::uint64_t boxes_before = 0, boxes_done = 0;
     std::vector<Item> list;  // a stack: back() is next; the first instance's first box on top
     std::deque<std::uint32_t> fresh;  // instances not begun, in order (front = next)
+    std::vector<std::uint32_t> open(n, 0);  // per instance: its boxes on the list or out in jobs
+    std::vector<bool> handed(n, false);     // given to control.on_finished
+    std::size_t next_hand = std::min(control.handed_over, n);  // the next instance to hand over
+    for (std::size_t k = 0; k < next_hand; ++k) handed[k] = true;
     for (std::size_t k = n; k-- > 0;) {
         found[k].add(starts[k].solutions);
         stats[k] = starts[k].stats;
@@ -64,8 +68,10 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
     auto begin_fresh = [&](std::size_t boxes) {
         if (list.size() >= boxes || fresh.empty()) return;
         std::vector<Item> begun;  // in index order
-        for (; list.size() + begun.size() < boxes && !fresh.empty(); fresh.pop_front())
+        for (; list.size() + begun.size() < boxes && !fresh.empty(); fresh.pop_front()) {
             begun.push_back({fresh.front(), systems.domain(fresh.front())});
+            ++open[fresh.front()];
+        }
         list.insert(list.begin(), begun.rbegin(), begun.rend());
     };
     std::map<std::uint64_t, Item> in_flight_items;        // job id -> its box, for checkpoints
@@ -79,6 +85,20 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
         return s;
     };
     auto interrupted = [&] { return control.interrupted && control.interrupted(); };
+    // Hands over, in order, the instances whose search is finished (none of their boxes left).
+    auto hand_over = [&] {
+        if (!control.on_finished) return;
+        for (; next_hand < n && open[next_hand] == 0 &&
+               !std::binary_search(fresh.begin(), fresh.end(), static_cast<std::uint32_t>(next_hand));
+             ++next_hand) {
+            solve::DriveResult r;
+            r.solutions = found[next_hand].sorted();
+            r.stats = stats[next_hand];
+            found[next_hand] = {};
+            handed[next_hand] = true;
+            control.on_finished(next_hand, std::move(r));
+        }
+    };
     auto solutions_so_far = [&] {
         std::size_t s = 0;
         for (const auto& f : found) s += f.size();
@@ -112,6 +132,9 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
     }
     list.assign(queue.rbegin(), queue.rend());
     searches.clear();
+    std::fill(open.begin(), open.end(), 0);
+    for (const Item& i : list) ++open[i.instance];
+    hand_over();
     // The domains of the instances with boxes out, for the share of the volume left.
     std::map<std::uint32_t, interval::Box> domains;
     auto domain_of = [&](std::uint32_t k) -> const interval::Box& {
@@ -158,7 +181,11 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
                                                         : master.bisections_per_job;
                 const Item item = list.back();
                 list.pop_back();
-                if (found[item.instance].covers(item.box)) continue;
+                if (found[item.instance].covers(item.box)) {
+                    --open[item.instance];
+                    hand_over();
+                    continue;
+                }
                 const Job job{next_id++, item.instance, item.box, budget};
                 mpi::packed_oarchive archive(comm);
                 archive << job;
@@ -195,6 +222,9 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
         boxes_done += r.stats.boxes;
         found[r.instance].add(r.solutions);
         for (const auto& b : r.residual) list.push_back({r.instance, b});
+        open[r.instance] += static_cast<std::uint32_t>(r.residual.size());
+        --open[r.instance];
+        hand_over();  // its time (the caller's report of an instance) counts as the master's
         const double handled = seconds_since(handle_from);
         handling_s += handled;
         me.busy_s += handled;
@@ -252,6 +282,7 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
         r.stats = stats[k];
         r.stopped_by = r.pending_count() == 0 ? StopReason::None : batch.stopped_by;
         r.solve_s = batch.solve_s;
+        r.handed_over = handed[k];
         batch.instances.push_back(std::move(r));
     }
     out.master_s_per_job = me.jobs ? handling_s / static_cast<double>(me.jobs) : 0.0;

@@ -46,6 +46,10 @@ BatchResult SerialDriver::run_batch(std::vector<DriveState> starts, const DriveC
     };
     for (std::size_t k = 0; k < starts.size(); ++k) {
         DriveResult& r = out.instances[k];
+        if (k < control.handed_over) {  // an earlier run's
+            r.handed_over = true;
+            continue;
+        }
         later_boxes -= starts[k].fresh ? 1 : starts[k].boxes.size();
         r.stats = starts[k].stats;
         SolutionSet found;
@@ -102,6 +106,12 @@ BatchResult SerialDriver::run_batch(std::vector<DriveState> starts, const DriveC
         r.fresh = fresh;
         r.stopped_by = r.pending_count() == 0 ? StopReason::None : out.stopped_by;
         solutions_finished += r.solutions.size();
+        if (control.on_finished && r.pending_count() == 0) {  // the instances are taken in order
+            const SearchStats kept = r.stats;
+            control.on_finished(k, std::move(r));
+            r = DriveResult{};
+            r.stats = kept, r.handed_over = true;
+        }
         if (out.stopped_by != StopReason::None) {  // the instances not reached keep their start
             for (std::size_t j = k + 1; j < starts.size(); ++j) {
                 DriveResult& later = out.instances[j];

@@ -17,5 +17,9 @@ namespace cdpr::io {
 
 void write_families_csv(std::ostream& out, const std::vector<std::vector<model::OneTautFamily>>& families,
                         const std::vector<model::Instance>& instances, bool batch);
+// The same file a piece at a time: the header line, then each instance's rows.
+void write_families_header(std::ostream& out, bool batch);
+void write_instance_families(std::ostream& out, std::size_t k, const std::vector<model::OneTautFamily>& families,
+                             const model::Instance& instance, bool batch);
 
 }  // namespace cdpr::io

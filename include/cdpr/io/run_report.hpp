@@ -5,6 +5,7 @@
 // to the bit.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <utility>
@@ -45,6 +46,26 @@ struct RunReport {
 RunReport report_run(const Config& config, const ProblemCache& problems, solve::BatchResult& result,
                      const ReportStop& stop);
 
+// One instance's report, built a search at a time (one search per instance, or four with slack
+// cables): report_search each search's solutions, add_search them, finish_instance after the last.
+struct InstanceReport {
+    std::vector<model::ReportedSolution> solutions;  // sorted by point once finished
+    InstanceSummary summary;
+    std::vector<model::OneTautFamily> families;      // search.slack_cables
+};
+// Search k's solutions lifted to R1 (R2, R3) and reported in the input frame; nullopt when
+// `stop` (polled by the lift and between solutions; empty: never) stopped it.
+std::optional<std::vector<model::ReportedSolution>> report_search(const Config& config, const ProblemCache& problems,
+                                                                  std::size_t k, const std::vector<solve::Solution>& found,
+                                                                  const model::LiftStop& stop);
+// Adds search k's reported solutions, status and counters to its instance's report.
+void add_search(const Config& config, std::size_t k, const solve::DriveResult& r,
+                const std::vector<model::ReportedSolution>& reported, InstanceReport& into);
+// After the instance's last search: border duplicates merged, sorted, counted, one-cable families.
+void finish_instance(const Config& config, std::size_t instance, InstanceReport& into);
+// Adds an instance's counts to the run's.
+void add_to_totals(const InstanceSummary& instance, RunSummary& summary);
+
 // Writes the output folder's files but summary.json through `write` (name, body), in writing
 // order: solutions.csv, instances.csv (batches), branches.csv (paths), families.csv (slack
 // cables), pending.csv (stopped runs). The command line writes them straight into the folder, so
@@ -52,6 +73,9 @@ RunReport report_run(const Config& config, const ProblemCache& problems, solve::
 using FileWriter = std::function<void(const std::string& name, const std::function<void(std::ostream&)>& body)>;
 void write_output_files(const Config& config, const ProblemCache& problems, const RunReport& report,
                         const solve::BatchResult& result, const FileWriter& write);
+// pending.csv alone (nothing when the search is complete).
+void write_pending_file(const Config& config, const ProblemCache& problems, const solve::BatchResult& result,
+                        const FileWriter& write);
 // The same files as (name, content) (the Python module's).
 std::vector<std::pair<std::string, std::string>> output_files(const Config& config, const ProblemCache& problems,
                                                               const RunReport& report, const solve::BatchResult& result);

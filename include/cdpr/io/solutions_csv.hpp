@@ -33,6 +33,10 @@ void write_solutions_csv(std::ostream& out, std::vector<model::ReportedSolution>
 // A batch: the solutions of instance k (sorted by point) have cable lengths lengths[k].
 void write_batch_solutions_csv(std::ostream& out, const std::vector<std::vector<model::ReportedSolution>>& solutions,
                                const std::vector<std::array<double, 3>>& lengths);
+// The same file a piece at a time: the header line, then each instance's rows (`sorted` by point).
+void write_batch_solutions_header(std::ostream& out);
+void write_instance_solutions(std::ostream& out, std::size_t instance, const std::array<double, 3>& lengths,
+                              const std::vector<model::ReportedSolution>& sorted);
 
 // A double with 17 significant digits (round-trip), as in every CSV this tool writes.
 std::string csv_number(double v);

@@ -22,6 +22,9 @@ namespace cdpr::io {
 
 inline constexpr int kSummarySchema = 2;
 
+// A batch of at most this many instances has them listed in summary.json.
+inline constexpr std::size_t kListedInstances = 10000;
+
 // One instance of a batch run (summary.json "instances", instances.csv).
 struct InstanceSummary {
     std::array<double, 3> lengths{};
@@ -73,7 +76,11 @@ struct RunSummary {
     parallel::MasterOptions parallel;
     double master_s_per_job = 0.0;
     std::uint64_t max_rss_kb = 0;            // this process's peak resident size at the end (0: not measured)
-    std::vector<InstanceSummary> instances;  // batch runs only
+    // Batch runs: the instances' summaries, all of them (`instance_count`) up to
+    // kListedInstances; beyond, the first few only (instances.csv has them all) and summary.json
+    // gives the count without the list.
+    std::vector<InstanceSummary> instances;
+    std::size_t instance_count = 0;
     bool trajectory = false;                 // cables.batch.path: `path` is written
     PathSummary path;
 };
@@ -84,6 +91,9 @@ inline constexpr std::array<const char*, 4> kTautSets = {"123", "23", "13", "12"
 // instances.csv: instance, rho1, rho2, rho3, status, solutions, certified, uncertain, boxes,
 // pending_boxes; with slack cables also taut123, taut23, taut13, taut12 (solutions per taut set).
 void write_instances_csv(std::ostream& out, const std::vector<InstanceSummary>& instances, bool slack_cables = false);
+// The same file a piece at a time: the header line, then instance k's row.
+void write_instances_header(std::ostream& out, bool slack_cables);
+void write_instance_row(std::ostream& out, std::size_t k, const InstanceSummary& i, bool slack_cables);
 
 // `provenance` is the object to store under "provenance" (see provenance.hpp).
 nlohmann::ordered_json summary_json(const RunSummary& run, const nlohmann::ordered_json& provenance);

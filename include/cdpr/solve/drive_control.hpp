@@ -49,6 +49,22 @@ struct Progress {
     double volume_left = 1.0;      // share of the domains' volume still to search (volume_share.hpp)
 };
 
+enum class StopReason { None, MaxTime, MaxBoxes, Interrupted };
+
+struct DriveResult {
+    std::vector<Solution> solutions;     // de-duplicated, sorted by point
+    std::vector<interval::Box> pending;  // not searched (the run was stopped), in search order
+    SearchStats stats;                   // including the resumed state's
+    StopReason stopped_by = StopReason::None;
+    double solve_s = 0.0;                // this run only
+    bool fresh = false;                  // never begun (a stopped batch): its whole domain is pending
+    bool handed_over = false;            // given to DriveControl::on_finished: no solutions kept
+
+    bool complete() const { return stopped_by == StopReason::None; }
+    std::size_t pending_count() const { return fresh ? 1 : pending.size(); }
+    DriveState state() const { return {pending, solutions, stats, fresh}; }  // handed over: a placeholder
+};
+
 struct DriveControl {
     Limits limits;
     std::function<void(const Progress&)> on_progress;  // may be empty
@@ -61,21 +77,13 @@ struct DriveControl {
     double checkpoint_interval_s = std::numeric_limits<double>::infinity();
     // Polled between chunks (e.g. a signal flag): true stops the run as a limit does, soon.
     std::function<bool()> interrupted;
-};
-
-enum class StopReason { None, MaxTime, MaxBoxes, Interrupted };
-
-struct DriveResult {
-    std::vector<Solution> solutions;     // de-duplicated, sorted by point
-    std::vector<interval::Box> pending;  // not searched (the run was stopped), in search order
-    SearchStats stats;                   // including the resumed state's
-    StopReason stopped_by = StopReason::None;
-    double solve_s = 0.0;                // this run only
-    bool fresh = false;                  // never begun (a stopped batch): its whole domain is pending
-
-    bool complete() const { return stopped_by == StopReason::None; }
-    std::size_t pending_count() const { return fresh ? 1 : pending.size(); }
-    DriveState state() const { return {pending, solutions, stats, fresh}; }
+    // Called once per instance as soon as its search is finished (nothing left to search) and
+    // every instance before it was handed over: in index order (may be empty). The solutions are
+    // the callback's; the driver keeps the instance's counters only (DriveResult::handed_over).
+    std::function<void(std::size_t instance, DriveResult&& result)> on_finished;
+    // The instances below this index were handed over by an earlier run: their starts are
+    // placeholders (DriveState{}), neither searched nor handed over again.
+    std::size_t handed_over = 0;
 };
 
 struct BatchResult {
