@@ -7,6 +7,7 @@
 #include <optional>
 #include <iostream>
 
+#include "cdpr/io/batch_stream.hpp"
 #include "cdpr/io/output_dir.hpp"
 #include "cdpr/io/run_report.hpp"
 #include "cdpr/io/shortest_number.hpp"
@@ -39,7 +40,7 @@ fs::path checkpoint_file(const io::Config& config, const fs::path& out_dir) {
 }
 
 // The checkpoint to resume from, refused when it belongs to another problem.
-std::vector<solve::DriveState> resumed_states(const fs::path& file, const io::Config& config) {
+parallel::Checkpoint resumed_checkpoint(const fs::path& file, const io::Config& config) {
     parallel::Checkpoint c;
     try {
         c = parallel::read_checkpoint(file);
@@ -54,11 +55,15 @@ std::vector<solve::DriveState> resumed_states(const fs::path& file, const io::Co
                               c.config + "; " + key + " differs in " + config.path.string() +
                               "): resume it with the config it was written for");
     }
-    if (c.states.size() != config.problem_count())  // cannot happen with the same identity
-        throw io::ConfigError("--resume: " + file.string() + ": the checkpoint holds " + std::to_string(c.states.size()) +
+    if (c.first + c.states.size() != config.problem_count() || c.first % config.problems_per_instance() != 0 ||
+        (c.first > 0 && c.output.empty()))  // cannot happen with the same identity
+        throw io::ConfigError("--resume: " + file.string() + ": the checkpoint holds " + std::to_string(c.first + c.states.size()) +
                               " searches, the config " + std::to_string(config.problem_count()));
-    return std::move(c.states);
+    return c;
 }
+
+// A batch without a path streams its instances to the output folder as they finish.
+bool streamed(const io::Config& config) { return config.batch && !config.trajectory; }
 
 // A shell word: quoted when it holds anything but safe characters.
 std::string shell_word(const std::string& w) {
@@ -114,6 +119,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     std::optional<io::Config> loaded;
     std::optional<io::ProblemCache> problems;  // built on demand, per instance
     std::optional<io::OutputDir> out;
+    std::optional<io::BatchStream> stream;  // streamed batches: the files written as instances finish
     fs::path shown_dir, checkpoint_path;
     std::vector<solve::DriveState> from;
     int status = kComplete;
@@ -129,9 +135,22 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         checkpoint_path = checkpoint_file(*loaded, shown_dir);
         if (master) {
             out.emplace(shown_dir);  // a bad --out fails now, not after the search
-            if (args.resume) from = resumed_states(*args.resume, *loaded);
-            else
-                from.assign(problems->size(), solve::DriveState::start());
+            parallel::Checkpoint resumed;
+            if (args.resume) resumed = resumed_checkpoint(*args.resume, *loaded);
+            else resumed.states.assign(problems->size(), solve::DriveState::start());
+            if (!streamed(*loaded) && !resumed.output.empty())
+                throw io::ConfigError("--resume: " + args.resume->string() + ": the checkpoint is damaged (a stream's record in a run that streams nothing)");
+            from.resize(resumed.first);  // written before: placeholders
+            from.insert(from.end(), std::make_move_iterator(resumed.states.begin()), std::make_move_iterator(resumed.states.end()));
+            // A finished instance's lift obeys the run's limits and signals, as a report phase does.
+            const solve::Limits limits = loaded->limits;
+            auto lift_stop = [start, limits](std::uint64_t lift_boxes) {
+                if (interrupt_signal() != 0) return solve::StopReason::Interrupted;
+                if (std::chrono::duration<double>(Clock::now() - start).count() > limits.max_time_s) return solve::StopReason::MaxTime;
+                if (lift_boxes >= limits.max_boxes) return solve::StopReason::MaxBoxes;
+                return solve::StopReason::None;
+            };
+            if (streamed(*loaded)) stream.emplace(*loaded, *problems, *out, resumed.output, lift_stop);
         }
     } catch (const io::ConfigError& e) {
         status = kBadInput, error = e.what();
@@ -171,8 +190,10 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         if (args.resume) {
             std::size_t boxes = 0, found = 0;
             for (const solve::DriveState& s : from) boxes += s.fresh ? 1 : s.boxes.size(), found += s.solutions.size();
-            std::cout << "cdpr-dgp: resuming from " << args.resume->string() << ": " << boxes << " boxes to search, "
-                      << found << " solutions found before" << std::endl;
+            std::cout << "cdpr-dgp: resuming from " << args.resume->string() << ": ";
+            if (stream && stream->first() > 0)
+                std::cout << stream->first() / config.problems_per_instance() << " instances written before, ";
+            std::cout << boxes << " boxes to search, " << found << " solutions found before" << std::endl;
         }
     }
     ProgressLine progress(!args.quiet);
@@ -181,8 +202,14 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     auto save = [&](const std::vector<solve::DriveState>& states) {
         const auto t = Clock::now();
         try {
-            summary.checkpoint_bytes = parallel::write_checkpoint(checkpoint_path, {identity, config.path.string(), states});
+            parallel::Checkpoint c{identity, config.path.string(), {}, 0, {}};
+            if (stream) c.first = stream->first(), c.output = stream->state(), c.states = stream->unwritten(states);
+            else c.states = states;
+            summary.checkpoint_bytes = parallel::write_checkpoint(checkpoint_path, c);
             ++summary.checkpoint_writes;
+        } catch (const io::OutputError& e) {  // the stream's files could not be flushed: no checkpoint
+            progress.finish();
+            std::cerr << "cdpr-dgp: warning: no checkpoint written: " << e.what() << '\n';
         } catch (const parallel::CheckpointError& e) {
             progress.finish();
             std::cerr << "cdpr-dgp: warning: " << e.what() << '\n';
@@ -196,6 +223,10 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     control.on_checkpoint = save;
     control.checkpoint_interval_s = config.checkpoint.interval_s;
     control.interrupted = [] { return interrupt_signal() != 0; };
+    if (stream) {
+        control.on_finished = [&](std::size_t k, solve::DriveResult&& r) { stream->add(k, std::move(r)); };
+        control.handed_over = stream->first();
+    }
     std::uint64_t resumed_boxes = 0;  // limits count this run's boxes only
     for (const solve::DriveState& s : from) resumed_boxes += s.stats.boxes;
     solve::BatchResult result;
@@ -232,7 +263,15 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         if (search_boxes + lift_boxes >= config.limits.max_boxes) return solve::StopReason::MaxBoxes;
         return solve::StopReason::None;
     };
-    io::RunReport report = io::report_run(config, *problems, result, stop_report);
+    io::RunReport report;
+    if (stream) {  // the instances not written yet: those of a stopped search, or after a stopped lift
+        report.report_stopped = stream->stopped() != solve::StopReason::None && result.complete();
+        if (report.report_stopped) result.stopped_by = stream->stopped();
+        stream->finish(result, report.summary);
+        io::describe_run(config, *problems, result, report.report_stopped, report.summary);
+    } else {
+        report = io::report_run(config, *problems, result, stop_report);
+    }
     progress.finish();
     const bool report_stopped = report.report_stopped;
     const std::vector<std::vector<model::ReportedSolution>>& solutions = report.solutions;
@@ -249,8 +288,11 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     summary.parallel = parallel_options;
     summary.master_s_per_job = distributed.master_s_per_job;
 
-    io::write_output_files(config, *problems, report, result,
-                           [&](const std::string& name, const std::function<void(std::ostream&)>& body) { out->write(name, body); });
+    const io::FileWriter write = [&](const std::string& name, const std::function<void(std::ostream&)>& body) {
+        out->write(name, body);
+    };
+    if (stream) io::write_pending_file(config, *problems, result, write);
+    else io::write_output_files(config, *problems, report, result, write);
     if (parallel_options.trace && ranks > 1)
         out->write("trace.csv", [&](std::ostream& o) { io::write_trace_csv(o, distributed.trace); });
     summary.total_s = std::chrono::duration<double>(Clock::now() - start).count();

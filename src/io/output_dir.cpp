@@ -124,6 +124,10 @@ void OutputDir::write(const std::string& name, const std::function<void(std::ost
     body(out);
     out.flush();
     if (!out) throw std::runtime_error("cannot write " + file.string() + ": write error (disk full?)");
+    add(name);
+}
+
+void OutputDir::add(const std::string& name) {
     if (std::find(written_.begin(), written_.end(), name) == written_.end()) written_.push_back(name);
 }
 

@@ -164,11 +164,17 @@ RunReport report_run(const Config& config, const ProblemCache& problems, solve::
         summary.trajectory = true;
     }
     if (config.batch) summary.instance_count = instances.size(), summary.instances = std::move(instances);
+    summary.stats = result.stats();
+    describe_run(config, problems, result, out.report_stopped, summary);
+    return out;
+}
+
+void describe_run(const Config& config, const ProblemCache& problems, const solve::BatchResult& result, bool report_stopped,
+                  RunSummary& summary) {
     const std::shared_ptr<const model::DgpProblem> first = problems.problem(0);
     summary.status = status_name(result.stopped_by);
-    summary.stopped_in = out.report_stopped ? "report" : "search";
+    summary.stopped_in = report_stopped ? "report" : "search";
     summary.stopped_by = limit_name(result.stopped_by);
-    summary.stats = result.stats();
     summary.solve_s = result.solve_s;
     summary.names.assign(model::kUnknownNames.begin(), model::kUnknownNames.end());
     summary.searched_canonical = first->searched_domain();
@@ -177,7 +183,6 @@ RunReport report_run(const Config& config, const ProblemCache& problems, solve::
     summary.formulation = model::to_string(config.spec.formulation);
     summary.formulation_chosen_by = config.formulation_chosen_by;
     summary.pending_boxes = result.pending();
-    return out;
 }
 
 void write_output_files(const Config& config, const ProblemCache& problems, const RunReport& report,

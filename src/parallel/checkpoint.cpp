@@ -1,5 +1,7 @@
 #include "cdpr/parallel/checkpoint.hpp"
 
+#include "cdpr/io/fnv1a.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -19,7 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kMagic = "cdpr-dgp checkpoint 5\n";  // 1: one instance only, never released; 2: tensions in N; 3: no discarded_beyond_cap; 4: no fresh flag
+const std::string kMagic = "cdpr-dgp checkpoint 6\n";  // 1: one instance only, never released; 2: tensions in N; 3: no discarded_beyond_cap; 4: no fresh flag; 5: every state in full, no stream
 
 [[noreturn]] void fail(const fs::path& file, const std::string& what) {
     throw CheckpointError(file.string() + ": " + what);
@@ -35,11 +37,7 @@ void write_all(int fd, const std::string& bytes, const fs::path& file) {
     }
 }
 
-std::uint64_t fnv1a64(const std::string& bytes) {
-    std::uint64_t h = 14695981039346656037ull;
-    for (const unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
-    return h;
-}
+std::uint64_t fnv1a64(const std::string& bytes) { return io::fnv1a64(io::kFnv1aStart, bytes); }
 
 }  // namespace
 
@@ -47,7 +45,15 @@ std::size_t write_checkpoint(const fs::path& file, const Checkpoint& checkpoint)
     std::ostringstream payload(std::ios::binary);
     {
         boost::archive::binary_oarchive ar(payload);
-        ar << checkpoint.problem << checkpoint.config << checkpoint.states;
+        std::size_t kept = checkpoint.states.size();  // the searches not begun at the end: a count
+        auto unbegun = [](const solve::DriveState& s) {
+            return s.fresh && s.boxes.empty() && s.solutions.empty() && s.stats.boxes == 0;
+        };
+        while (kept > 0 && unbegun(checkpoint.states[kept - 1])) --kept;
+        const std::uint64_t count = kept, fresh_tail = checkpoint.states.size() - kept;
+        ar << checkpoint.problem << checkpoint.config << checkpoint.first << checkpoint.output << count;
+        for (std::size_t k = 0; k < kept; ++k) ar << checkpoint.states[k];
+        ar << fresh_tail;
     }
     const std::string body = payload.str();
     std::string bytes = kMagic + body;
@@ -100,7 +106,14 @@ Checkpoint read_checkpoint(const fs::path& file) {
     try {
         std::istringstream payload(body, std::ios::binary);
         boost::archive::binary_iarchive ar(payload);
-        ar >> c.problem >> c.config >> c.states;
+        std::uint64_t count = 0, fresh_tail = 0;
+        ar >> c.problem >> c.config >> c.first >> c.output >> count;
+        if (count > body.size()) fail(file, "the checkpoint is damaged (too many searches)");
+        c.states.resize(count);
+        for (solve::DriveState& s : c.states) ar >> s;
+        ar >> fresh_tail;
+        if (fresh_tail > (std::uint64_t{1} << 32)) fail(file, "the checkpoint is damaged (too many searches)");
+        c.states.resize(c.states.size() + fresh_tail, solve::DriveState::start());
     } catch (const std::exception& e) {
         fail(file, std::string("the checkpoint cannot be read (") + e.what() + ")");
     }

@@ -43,6 +43,8 @@ public:
 
     // Writes temp()/name with `body`; throws std::runtime_error when it cannot be written.
     void write(const std::string& name, const std::function<void(std::ostream&)>& body);
+    // Registers temp()/name, written by the caller (e.g. appended to as a batch goes on).
+    void add(const std::string& name);
     // Moves the files into place, replacing an earlier run's. Throws OutputError on failure.
     void commit();
 

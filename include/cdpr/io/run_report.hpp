@@ -63,6 +63,10 @@ void add_search(const Config& config, std::size_t k, const solve::DriveResult& r
                 const std::vector<model::ReportedSolution>& reported, InstanceReport& into);
 // After the instance's last search: border duplicates merged, sorted, counted, one-cable families.
 void finish_instance(const Config& config, std::size_t instance, InstanceReport& into);
+// Fills summary's status, stopped_in, stopped_by (a limit's name), solve_s, domains, config,
+// formulation and pending_boxes (report_run does; a streamed batch's caller too).
+void describe_run(const Config& config, const ProblemCache& problems, const solve::BatchResult& result, bool report_stopped,
+                  RunSummary& summary);
 // Adds an instance's counts to the run's.
 void add_to_totals(const InstanceSummary& instance, RunSummary& summary);
 

@@ -3,7 +3,7 @@
 // boxes of jobs in flight, solutions, counters) saved so that `cdpr-dgp solve CONFIG --resume FILE` can go on with any
 // number of ranks and end with exactly the solutions of an uninterrupted run.
 //
-// File: the line "cdpr-dgp checkpoint 4\n" (the format's version), then a Boost.Serialization binary archive of the
+// File: the line "cdpr-dgp checkpoint 6\n" (the format's version), then a Boost.Serialization binary archive of the
 // Checkpoint, then the FNV-1a 64-bit hash of the archive's bytes (8 bytes, little end first),
 // so a damaged file is refused rather than half read. `problem` identifies the problem (the
 // caller's choice; cdpr-dgp stores io::problem_identity): a checkpoint of another is refused. Written atomically:
@@ -26,7 +26,12 @@ public:
 struct Checkpoint {
     std::string problem;      // identifies the problem it belongs to
     std::string config;       // the config file it was written for, as given (for messages)
-    std::vector<solve::DriveState> states;  // one per instance
+    // One per instance from `first` on: a streamed batch (io/batch_stream.hpp) has written the
+    // instances before, and `output` (its state, text) says what it wrote. The searches not begun
+    // at the end are saved as their count, so an unreached part of a batch costs nothing.
+    std::vector<solve::DriveState> states;
+    std::uint64_t first = 0;
+    std::string output;
 };
 
 // Returns the file's size. Throws CheckpointError when the file cannot be written (the old one
