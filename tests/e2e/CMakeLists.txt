@@ -109,6 +109,9 @@ else()
   add_test(NAME "e2e mpi: batch of instances same as each alone"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_batch.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${PROJECT_SOURCE_DIR})
   set_tests_properties("e2e mpi: batch of instances same as each alone" PROPERTIES TIMEOUT 900)
+  add_test(NAME "e2e mpi: a streamed batch stopped, killed, tampered with and resumed"
+           COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_batch_stream.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${PROJECT_SOURCE_DIR})
+  set_tests_properties("e2e mpi: a streamed batch stopped, killed, tampered with and resumed" PROPERTIES TIMEOUT 900)
   add_test(NAME "e2e mpi: a batch of 2,000 instances: each as alone, serial = mpirun -np 3 = killed and resumed"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_batch_2000.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${PROJECT_SOURCE_DIR})
   set_tests_properties("e2e mpi: a batch of 2,000 instances: each as alone, serial = mpirun -np 3 = killed and resumed" PROPERTIES TIMEOUT 1500)

@@ -206,3 +206,62 @@ TEST_CASE("a batch stopped early saves the instances it did not reach as fresh, 
     for (const solve::DriveResult& r : rest.instances) CHECK(same_solutions(r.solutions, full.solutions, 1e-9));
     CHECK(rest.instances[2].stats.boxes == full.stats.boxes);  // searched from its whole domain
 }
+
+TEST_CASE("a checkpoint keeps a stream's record, and the unbegun searches at its end as a count", "[parallel]") {
+    TempDir dir;
+    solve::DriveResult full;
+    const std::vector<solve::DriveState> snaps = snapshots_of_a_full_run(full);
+    const solve::DriveState& mid = snaps[snaps.size() / 2];
+    const fs::path file = dir.path / "stream.checkpoint";
+    // 100,000 searches not begun after one begun and one fresh with a solution kept (not a tail).
+    solve::DriveState kept_fresh = solve::DriveState::start();
+    kept_fresh.solutions = mid.solutions;
+    std::vector<solve::DriveState> states = {mid, kept_fresh};
+    states.resize(100002, solve::DriveState::start());
+    parallel::Checkpoint c{"p", "c", states, 12345, "{\"written\": 7}"};
+    const std::size_t bytes = parallel::write_checkpoint(file, c);
+    const std::size_t one = parallel::write_checkpoint(dir.path / "one.checkpoint", {"p", "c", {mid, kept_fresh}, 12345, c.output});
+    CHECK(bytes < one + 64);  // the tail costs a count
+    const parallel::Checkpoint back = parallel::read_checkpoint(file);
+    CHECK(back.first == 12345);
+    CHECK(back.output == "{\"written\": 7}");
+    REQUIRE(back.states.size() == states.size());
+    CHECK(back.states[0].boxes.size() == mid.boxes.size());
+    CHECK(back.states[1].fresh);
+    CHECK(back.states[1].solutions.size() == mid.solutions.size());
+    for (std::size_t k = 2; k < back.states.size(); ++k) REQUIRE((back.states[k].fresh && back.states[k].boxes.empty()));
+}
+
+TEST_CASE("the serial driver hands each finished instance over once, in order, and skips those handed over before",
+          "[parallel]") {
+    solve::DriveResult full;
+    snapshots_of_a_full_run(full);
+    const solve::System& s = example2().system();
+    solve::SerialDriver driver(std::vector<const solve::System*>{&s, &s, &s, &s}, {});
+    std::vector<std::size_t> order;
+    solve::DriveControl control;
+    control.on_finished = [&](std::size_t k, solve::DriveResult&& r) {
+        order.push_back(k);
+        CHECK(r.complete());
+        CHECK(same_solutions(r.solutions, full.solutions, 1e-9));
+    };
+    control.limits.max_boxes = 2 * full.stats.boxes + 100;  // into the third instance
+    const solve::BatchResult cut = driver.run_batch(std::vector<solve::DriveState>(4, solve::DriveState::start()), control);
+    CHECK(order == std::vector<std::size_t>{0, 1});
+    CHECK(cut.instances[0].handed_over);
+    CHECK(cut.instances[0].solutions.empty());
+    CHECK(cut.instances[0].stats.boxes == full.stats.boxes);  // the counters stay
+    CHECK_FALSE(cut.instances[2].handed_over);
+    // Resumed with the first two handed over before: placeholders, neither searched nor handed.
+    std::vector<solve::DriveState> from = cut.states();
+    from[0] = from[1] = solve::DriveState{};
+    control.limits = {};
+    control.handed_over = 2;
+    order.clear();
+    const solve::BatchResult rest = driver.run_batch(from, control);
+    CHECK(rest.complete());
+    CHECK(order == std::vector<std::size_t>{2, 3});
+    CHECK(rest.instances[0].handed_over);
+    CHECK(rest.instances[0].stats.boxes == 0);
+    CHECK(rest.instances[3].stats.boxes == full.stats.boxes);
+}
