@@ -150,7 +150,11 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
                 if (lift_boxes >= limits.max_boxes) return solve::StopReason::MaxBoxes;
                 return solve::StopReason::None;
             };
-            if (streamed(*loaded)) stream.emplace(*loaded, *problems, *out, resumed.output, lift_stop);
+            if (streamed(*loaded)) {
+                stream.emplace(*loaded, *problems, *out, resumed.output, lift_stop);
+                if (stream->first() != resumed.first)
+                    throw io::ConfigError("--resume: " + args.resume->string() + ": the checkpoint is damaged (its record of the rows written does not match its searches)");
+            }
         }
     } catch (const io::ConfigError& e) {
         status = kBadInput, error = e.what();
@@ -207,6 +211,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
             else c.states = states;
             summary.checkpoint_bytes = parallel::write_checkpoint(checkpoint_path, c);
             ++summary.checkpoint_writes;
+            if (stream) stream->checkpointed();
         } catch (const io::OutputError& e) {  // the stream's files could not be flushed: no checkpoint
             progress.finish();
             std::cerr << "cdpr-dgp: warning: no checkpoint written: " << e.what() << '\n';
@@ -222,7 +227,8 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     control.progress_interval_s = progress.interval_s();
     control.on_checkpoint = save;
     control.checkpoint_interval_s = config.checkpoint.interval_s;
-    control.interrupted = [] { return interrupt_signal() != 0; };
+    // A stopped lift of a streamed instance stops the search too (its reason is put back below).
+    control.interrupted = [&] { return interrupt_signal() != 0 || (stream && stream->stopped() != solve::StopReason::None); };
     if (stream) {
         control.on_finished = [&](std::size_t k, solve::DriveResult&& r) { stream->add(k, std::move(r)); };
         control.handed_over = stream->first();
@@ -241,6 +247,12 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         result = std::move(distributed.batch);
     }
     progress.finish();
+    if (stream && stream->stopped() != solve::StopReason::None && result.stopped_by == solve::StopReason::Interrupted &&
+        interrupt_signal() == 0) {
+        result.stopped_by = stream->stopped();
+        for (solve::DriveResult& r : result.instances)
+            if (r.stopped_by == solve::StopReason::Interrupted) r.stopped_by = stream->stopped();
+    }
     save(result.states());
 
     // Per instance: the solutions as R1 solutions (R2, R3: lifted) in the input frame, and the counts.

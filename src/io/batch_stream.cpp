@@ -178,9 +178,10 @@ BatchStream::BatchStream(const Config& config, const ProblemCache& problems, Out
     const bool unfinished = killed.parent_path() == dir.parent_path() &&
                             killed.filename().string().rfind(dir.filename().string() + ".tmp-", 0) == 0 &&
                             killed != out.temp() && fs::is_directory(killed, ec);
-    const fs::path from = unfinished ? killed : dir;
-    for (const StreamState::File& f : state_.files) copy_prefix(from / f.name, out.temp() / f.name, f);
-    if (unfinished && dir == out.dir()) fs::remove_all(killed, ec);
+    // File by file: a run killed while moving its files into DIR left some in each.
+    for (const StreamState::File& f : state_.files)
+        copy_prefix(unfinished && fs::exists(killed / f.name, ec) ? killed / f.name : dir / f.name, out.temp() / f.name, f);
+    if (unfinished && dir == out.dir()) taken_over_ = killed;
     open_files(false);
 }
 
@@ -214,6 +215,7 @@ bool BatchStream::write_instance(std::size_t instance, std::vector<solve::DriveR
         std::optional<std::vector<model::ReportedSolution>> reported =
             stopped_ == solve::StopReason::None ? report_search(config_, problems_, k, searches[j].solutions, lift)
                                                  : std::vector<model::ReportedSolution>{};
+        lift_boxes_ += search_peak_, search_peak_ = 0;
         if (!reported) return false;
         add_search(config_, k, searches[j], *reported, report);
     }
@@ -240,17 +242,23 @@ bool BatchStream::write_instance(std::size_t instance, std::vector<solve::DriveR
 void BatchStream::add(std::size_t k, solve::DriveResult&& r) {
     held_.push_back(std::move(r));
     if (stopped_ != solve::StopReason::None || held_.size() < per_) return;
-    std::uint64_t peak = 0;
     const model::LiftStop lift = [&](std::uint64_t boxes) {
-        peak = std::max(peak, boxes);
-        stopped_ = stop_ ? stop_(lift_boxes_ + boxes) : solve::StopReason::None;
+        search_peak_ = std::max(search_peak_, boxes);
+        stopped_ = stop_ ? stop_(lift_boxes_ + search_peak_) : solve::StopReason::None;
         return stopped_ != solve::StopReason::None;
     };
     const std::size_t instance = k / per_;
     std::vector<solve::DriveResult> searches(std::make_move_iterator(held_.begin()), std::make_move_iterator(held_.end()));
     held_.clear();
     if (!write_instance(instance, searches, lift, state_.totals, state_.instances)) held_ = std::move(searches);
-    lift_boxes_ += peak;
+}
+
+void BatchStream::checkpointed() {
+    out_.keep_on_failure();
+    if (taken_over_.empty()) return;
+    std::error_code ec;
+    fs::remove_all(taken_over_, ec);
+    taken_over_.clear();
 }
 
 std::string BatchStream::state() {

@@ -27,7 +27,7 @@ const std::vector<std::string> kRobotKeys = {"base", "platform", "center_of_mass
 const std::vector<std::string> kCablesKeys = {"lengths", "batch"};
 const std::vector<std::string> kBatchKeys = {"lengths", "grid", "path", "path_csv"};
 const std::vector<std::string> kGridKeys = {"rho1", "rho2", "rho3"};
-constexpr std::size_t kMaxInstances = 100000;  // a batch holds each instance's state and results (~2.5 kB)
+constexpr std::size_t kMaxInstances = 1000000;  // measured (docs/performance.md, Batch memory); ~0.4 kB each
 const std::vector<std::string> kSearchKeys = {"tension_max", "domain", "slack_cables"};
 const std::vector<std::string> kSolverKeys = {"formulation",    "epsilon",       "shaving_delta",
                                               "shaving",        "bisector",      "max_time",

@@ -112,7 +112,7 @@ OutputDir::OutputDir(fs::path dir) : dir_(normalised(dir)) {
 
 OutputDir::~OutputDir() {
     std::error_code ec;
-    if (!committed_) fs::remove_all(temp_, ec);
+    if (!committed_ && !keep_) fs::remove_all(temp_, ec);
     ::unlink(lock_.c_str());  // while still held: a run waiting on the old file retries on a new one
     ::close(lock_fd_);
 }

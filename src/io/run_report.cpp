@@ -118,7 +118,7 @@ RunReport report_run(const Config& config, const ProblemCache& problems, solve::
     std::uint64_t instance_boxes = 0;  // of the instance being lifted, at its last check
     std::size_t lifting = 0;
     const model::LiftStop stop_lift = [&](std::uint64_t boxes) {
-        instance_boxes = boxes;
+        instance_boxes = std::max(instance_boxes, boxes);  // polled with 0 between solutions too
         if (stop) result.stopped_by = stop(lifting, boxes, lift_boxes + boxes);
         return result.stopped_by != solve::StopReason::None;
     };

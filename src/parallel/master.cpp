@@ -85,6 +85,7 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
         return s;
     };
     auto interrupted = [&] { return control.interrupted && control.interrupted(); };
+    std::size_t solutions_handed = 0;  // by the instances handed over (their sets are emptied)
     // Hands over, in order, the instances whose search is finished (none of their boxes left).
     auto hand_over = [&] {
         if (!control.on_finished) return;
@@ -96,11 +97,12 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
             r.stats = stats[next_hand];
             found[next_hand] = {};
             handed[next_hand] = true;
+            solutions_handed += r.solutions.size();
             control.on_finished(next_hand, std::move(r));
         }
     };
     auto solutions_so_far = [&] {
-        std::size_t s = 0;
+        std::size_t s = solutions_handed;
         for (const auto& f : found) s += f.size();
         return s;
     };

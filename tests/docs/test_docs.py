@@ -84,8 +84,8 @@ SHRINK = {
         ("scripts/bench-parallel --repeat 1 --n 10000", "1 run per measurement, one N"),
     "scripts/bench-parallel configs/example1_batch.yaml":
         ("scripts/bench-parallel configs/example1_batch.yaml --repeat 1 --n 10000", "1 run per measurement, one N"),
-    "scripts/bench-batch-memory --counts 1000 10000 100000 --complete 1000":
-        ("scripts/bench-batch-memory --counts 1000 --complete 0", "one size, stopped runs only (the full one takes ~2 min)"),
+    "scripts/bench-batch-memory --counts 1000 10000 100000 1000000 --complete 1000 --timed 120":
+        ("scripts/bench-batch-memory --counts 1000 --complete 0", "one size, stopped runs only (the full one takes ~6 min)"),
     "build/tests/bench/bench_formulations":
         ("build/tests/bench/bench_formulations --repeat 1", "1 run, not 5"),
     "build/tests/bench/bench_formulations --redundant":

@@ -69,6 +69,9 @@ public:
     void add(std::size_t k, solve::DriveResult&& r);
     // For a checkpoint: the files flushed to disk, and what they hold (Checkpoint::output).
     std::string state();
+    // After a checkpoint holding state() was written: the killed run's folder taken over can go
+    // (it is no longer the only record), and ours must outlive a failure of this run.
+    void checkpointed();
     // The checkpoint's searches, from first() on: the driver's `all`, with those handed over but
     // not written in their place.
     std::vector<solve::DriveState> unwritten(const std::vector<solve::DriveState>& all) const;
@@ -102,7 +105,9 @@ private:
     std::vector<Appender> files_;
     std::vector<solve::DriveResult> held_;  // searches first() .. handed over, not written
     solve::StopReason stopped_ = solve::StopReason::None;
-    std::uint64_t lift_boxes_ = 0;
+    std::uint64_t lift_boxes_ = 0;   // of the searches lifted before
+    std::uint64_t search_peak_ = 0;  // of the search being lifted
+    std::filesystem::path taken_over_;  // the killed run's folder, removed at the first checkpoint
     bool finished_ = false;
 };
 

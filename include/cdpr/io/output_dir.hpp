@@ -43,6 +43,9 @@ public:
 
     // Writes temp()/name with `body`; throws std::runtime_error when it cannot be written.
     void write(const std::string& name, const std::function<void(std::ostream&)>& body);
+    // From now on a run that fails before commit() leaves temp() in place (a checkpoint names
+    // the rows there, for --resume), as a killed run does.
+    void keep_on_failure() { keep_ = true; }
     // Registers temp()/name, written by the caller (e.g. appended to as a batch goes on).
     void add(const std::string& name);
     // Moves the files into place, replacing an earlier run's. Throws OutputError on failure.
@@ -53,6 +56,7 @@ private:
     int lock_fd_ = -1;
     std::vector<std::string> written_;
     bool committed_ = false;
+    bool keep_ = false;
 };
 
 // Throws OutputError when `dir` exists and is not an empty folder or an earlier run's output.
