@@ -63,6 +63,7 @@ solve::BatchResult search(const Run& run, int workers, const std::atomic<bool>& 
     }
     solve::BatchResult out;
     out.instances.resize(n);
+    out.size = n;
     std::vector<char> started(n, 0);
     std::atomic<std::size_t> next{0};
     std::atomic<bool> failed{false};  // one thread's exception stops the others too

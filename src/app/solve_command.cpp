@@ -55,9 +55,10 @@ parallel::Checkpoint resumed_checkpoint(const fs::path& file, const io::Config& 
                               c.config + "; " + key + " differs in " + config.path.string() +
                               "): resume it with the config it was written for");
     }
-    if (c.first + c.states.size() != config.problem_count() || c.first % config.problems_per_instance() != 0 ||
+    const std::uint64_t searches = c.first + c.states.size() + c.not_begun;
+    if (searches != config.problem_count() || c.first % config.problems_per_instance() != 0 ||
         (c.first > 0 && c.output.empty()))  // cannot happen with the same identity
-        throw io::ConfigError("--resume: " + file.string() + ": the checkpoint holds " + std::to_string(c.first + c.states.size()) +
+        throw io::ConfigError("--resume: " + file.string() + ": the checkpoint holds " + std::to_string(searches) +
                               " searches, the config " + std::to_string(config.problem_count()));
     return c;
 }
@@ -121,7 +122,8 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     std::optional<io::OutputDir> out;
     std::optional<io::BatchStream> stream;  // streamed batches: the files written as instances finish
     fs::path shown_dir, checkpoint_path;
-    std::vector<solve::DriveState> from;
+    std::vector<solve::DriveState> from;  // from instance `resumed_first` on; those after: not begun
+    std::size_t resumed_first = 0;
     int status = kComplete;
     std::string error;
     try {
@@ -137,11 +139,10 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
             out.emplace(shown_dir);  // a bad --out fails now, not after the search
             parallel::Checkpoint resumed;
             if (args.resume) resumed = resumed_checkpoint(*args.resume, *loaded);
-            else resumed.states.assign(problems->size(), solve::DriveState::start());
             if (!streamed(*loaded) && !resumed.output.empty())
                 throw io::ConfigError("--resume: " + args.resume->string() + ": the checkpoint is damaged (a stream's record in a run that streams nothing)");
-            from.resize(resumed.first);  // written before: placeholders
-            from.insert(from.end(), std::make_move_iterator(resumed.states.begin()), std::make_move_iterator(resumed.states.end()));
+            from = std::move(resumed.states);
+            resumed_first = resumed.first;
             // A finished instance's lift obeys the run's limits and signals, as a report phase does.
             const solve::Limits limits = loaded->limits;
             auto lift_stop = [start, limits](std::uint64_t lift_boxes) {
@@ -192,7 +193,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
                       << parallel_options.bisections_per_job << " bisections per job";
         std::cout << std::endl;
         if (args.resume) {
-            std::size_t boxes = 0, found = 0;
+            std::size_t boxes = problems->size() - resumed_first - from.size(), found = 0;  // one per search not begun
             for (const solve::DriveState& s : from) boxes += s.fresh ? 1 : s.boxes.size(), found += s.solutions.size();
             std::cout << "cdpr-dgp: resuming from " << args.resume->string() << ": ";
             if (stream && stream->first() > 0)
@@ -203,12 +204,13 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     ProgressLine progress(!args.quiet);
     io::RunSummary summary;
     const std::string identity = io::problem_identity(config).dump();
-    auto save = [&](const std::vector<solve::DriveState>& states) {
+    auto save = [&](std::size_t first, const std::vector<solve::DriveState>& states) {
         const auto t = Clock::now();
         try {
-            parallel::Checkpoint c{identity, config.path.string(), {}, 0, {}};
+            parallel::Checkpoint c{identity, config.path.string(), {}, first, {}};
             if (stream) c.first = stream->first(), c.output = stream->state(), c.states = stream->unwritten(states);
             else c.states = states;
+            c.not_begun = problems->size() - c.first - c.states.size();
             summary.checkpoint_bytes = parallel::write_checkpoint(checkpoint_path, c);
             ++summary.checkpoint_writes;
             if (stream) stream->checkpointed();
@@ -231,8 +233,8 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     control.interrupted = [&] { return interrupt_signal() != 0 || (stream && stream->stopped() != solve::StopReason::None); };
     if (stream) {
         control.on_finished = [&](std::size_t k, solve::DriveResult&& r) { stream->add(k, std::move(r)); };
-        control.handed_over = stream->first();
     }
+    control.handed_over = resumed_first;  // `from` begins with it
     std::uint64_t resumed_boxes = 0;  // limits count this run's boxes only
     for (const solve::DriveState& s : from) resumed_boxes += s.stats.boxes;
     solve::BatchResult result;
@@ -253,7 +255,7 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
         for (solve::DriveResult& r : result.instances)
             if (r.stopped_by == solve::StopReason::Interrupted) r.stopped_by = stream->stopped();
     }
-    save(result.states());
+    save(result.first, result.states());
 
     // Per instance: the solutions as R1 solutions (R2, R3: lifted) in the input frame, and the counts.
     // After a complete search this phase (the lift, the final check, stability) obeys the run's

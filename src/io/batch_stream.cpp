@@ -271,8 +271,9 @@ std::string BatchStream::state() {
 }
 
 std::vector<solve::DriveState> BatchStream::unwritten(const std::vector<solve::DriveState>& all) const {
-    std::vector<solve::DriveState> s(all.begin() + static_cast<std::ptrdiff_t>(std::min(first(), all.size())), all.end());
-    for (std::size_t j = 0; j < held_.size() && j < s.size(); ++j) s[j] = held_[j].state();
+    std::vector<solve::DriveState> s;
+    for (const solve::DriveResult& r : held_) s.push_back(r.state());
+    s.insert(s.end(), all.begin(), all.end());
     return s;
 }
 
@@ -280,11 +281,12 @@ void BatchStream::finish(const solve::BatchResult& result, RunSummary& summary) 
     finished_ = true;
     RunSummary totals = state_.totals;
     std::uint64_t written = state_.instances;
-    // The searches from first(): those held, then the driver's (a stopped search's).
+    // The searches from first(): those held, then the driver's (a stopped search's, then those
+    // it did not begin).
     std::vector<solve::DriveResult> searches;
-    for (std::size_t k = first(); k < result.instances.size(); ++k) {
+    for (std::size_t k = first(); k < result.size; ++k) {
         const std::size_t j = k - first();
-        searches.push_back(j < held_.size() ? held_[j] : result.instances[k]);
+        searches.push_back(j < held_.size() ? held_[j] : result.instance(k));
         // After a stopped lift nothing more is lifted: those searches are not all reported.
         if (stopped_ != solve::StopReason::None) searches.back().stopped_by = stopped_;
         if (searches.size() < per_) continue;

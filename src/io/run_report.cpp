@@ -113,6 +113,7 @@ RunReport report_run(const Config& config, const ProblemCache& problems, solve::
                      const ReportStop& stop) {
     RunReport out;
     RunSummary& summary = out.summary;
+    result.fill();  // nothing is handed over without a stream: every instance from 0 on
     const bool search_complete = result.complete();
     std::uint64_t lift_boxes = 0;      // of the instances lifted so far
     std::uint64_t instance_boxes = 0;  // of the instance being lifted, at its last check
@@ -206,11 +207,13 @@ void write_pending_file(const Config& config, const ProblemCache& problems, cons
                         const FileWriter& add) {
     if (result.complete()) return;
     const std::vector<std::string> names = problems.system(0)->names;
-    const BoxesOf boxes = [&](std::size_t k) {  // a search not begun: its whole domain
-        const solve::DriveResult& r = result.instances[k];
-        return r.fresh ? std::vector{problems.domain(k)} : r.pending;
+    const BoxesOf boxes = [&](std::size_t k) {  // handed over: none; not begun: its whole domain
+        if (k < result.first) return std::vector<interval::Box>{};
+        if (k - result.first < result.instances.size() && !result.instances[k - result.first].fresh)
+            return result.instances[k - result.first].pending;
+        return std::vector{problems.domain(k)};
     };
-    const std::size_t n = result.instances.size();
+    const std::size_t n = result.size;
     if (config.slack_cables)
         add("pending.csv", [&](std::ostream& o) { write_sub_problem_pending_csv(o, names, n, boxes, config.batch); });
     else if (config.batch)

@@ -46,11 +46,11 @@ std::size_t write_checkpoint(const fs::path& file, const Checkpoint& checkpoint)
     {
         boost::archive::binary_oarchive ar(payload);
         std::size_t kept = checkpoint.states.size();  // the searches not begun at the end: a count
-        auto unbegun = [](const solve::DriveState& s) {
+        auto unbegun = [](const solve::DriveState& s) {  // stored as a count
             return s.fresh && s.boxes.empty() && s.solutions.empty() && s.stats.boxes == 0;
         };
         while (kept > 0 && unbegun(checkpoint.states[kept - 1])) --kept;
-        const std::uint64_t count = kept, fresh_tail = checkpoint.states.size() - kept;
+        const std::uint64_t count = kept, fresh_tail = checkpoint.states.size() - kept + checkpoint.not_begun;
         ar << checkpoint.problem << checkpoint.config << checkpoint.first << checkpoint.output << count;
         for (std::size_t k = 0; k < kept; ++k) ar << checkpoint.states[k];
         ar << fresh_tail;
@@ -111,9 +111,8 @@ Checkpoint read_checkpoint(const fs::path& file) {
         if (count > body.size()) fail(file, "the checkpoint is damaged (too many searches)");
         c.states.resize(count);
         for (solve::DriveState& s : c.states) ar >> s;
-        ar >> fresh_tail;
-        if (fresh_tail > (std::uint64_t{1} << 32)) fail(file, "the checkpoint is damaged (too many searches)");
-        c.states.resize(c.states.size() + fresh_tail, solve::DriveState::start());
+        ar >> fresh_tail;  // not begun: left out (a driver begins the searches after the last given)
+        c.not_begun = fresh_tail;
     } catch (const std::exception& e) {
         fail(file, std::string("the checkpoint cannot be read (") + e.what() + ")");
     }

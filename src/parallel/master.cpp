@@ -28,6 +28,14 @@ struct Item {
     interval::Box box;
 };
 
+// What the master holds of an instance between its beginning and its hand-over.
+struct Slot {
+    solve::SolutionSet found;
+    solve::SearchStats stats;
+    std::uint32_t open = 0;  // its boxes on the list or out in jobs
+    bool fresh = false;      // not begun yet
+};
+
 }  // namespace
 
 ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSource& systems,
@@ -44,44 +52,56 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
     RankStats& me = out.ranks[0];
     StopReason stopped_by = StopReason::None;
 
-    std::vector<solve::SolutionSet> found(n);
-    std::vector<solve::SearchStats> stats(n);
+    // The window: instance base + j in window[j]; those before base were handed over, those from
+    // next_new on not begun (no slot yet). So the master holds the instances in progress only.
+    std::size_t base = std::min(control.handed_over, n);
+    if (starts.size() > n - base) starts.resize(n - base);
+    std::deque<Slot> window(starts.size());
+    std::size_t next_new = base + starts.size();
+    auto slot = [&](std::size_t k) -> Slot& { return window[k - base]; };
     std::uint64_t boxes_before = 0, boxes_done = 0;
     std::vector<Item> list;  // a stack: back() is next; the first instance's first box on top
-    std::deque<std::uint32_t> fresh;  // instances not begun, in order (front = next)
-    std::vector<std::uint32_t> open(n, 0);  // per instance: its boxes on the list or out in jobs
-    std::vector<bool> handed(n, false);     // given to control.on_finished
-    std::size_t next_hand = std::min(control.handed_over, n);  // the next instance to hand over
-    for (std::size_t k = 0; k < next_hand; ++k) handed[k] = true;
-    for (std::size_t k = n; k-- > 0;) {
-        found[k].add(starts[k].solutions);
-        stats[k] = starts[k].stats;
-        boxes_before += stats[k].boxes;
-        if (starts[k].fresh) fresh.push_front(static_cast<std::uint32_t>(k));
-        for (auto it = starts[k].boxes.rbegin(); it != starts[k].boxes.rend(); ++it)
-            list.push_back({static_cast<std::uint32_t>(k), *it});
+    std::deque<std::uint32_t> fresh;  // instances of the window not begun, in order (front = next)
+    for (std::size_t j = starts.size(); j-- > 0;) {
+        const std::uint32_t k = static_cast<std::uint32_t>(base + j);
+        slot(k).found.add(starts[j].solutions);
+        slot(k).stats = starts[j].stats;
+        slot(k).fresh = starts[j].fresh;
+        boxes_before += starts[j].stats.boxes;
+        if (starts[j].fresh) fresh.push_front(k);
+        for (auto it = starts[j].boxes.rbegin(); it != starts[j].boxes.rend(); ++it) list.push_back({k, *it});
     }
     starts.clear();
+    auto all_begun = [&] { return fresh.empty() && next_new == n; };
     // Begins fresh instances while the list holds fewer than `boxes` boxes: their domains go
     // under the boxes of the instances begun before, the lowest index nearest the top, so the
     // instances are taken in order.
     auto begin_fresh = [&](std::size_t boxes) {
-        if (list.size() >= boxes || fresh.empty()) return;
+        if (list.size() >= boxes || all_begun()) return;
         std::vector<Item> begun;  // in index order
-        for (; list.size() + begun.size() < boxes && !fresh.empty(); fresh.pop_front()) {
-            begun.push_back({fresh.front(), systems.domain(fresh.front())});
-            ++open[fresh.front()];
+        while (list.size() + begun.size() < boxes && !all_begun()) {
+            std::uint32_t k;
+            if (!fresh.empty()) {
+                k = fresh.front();
+                fresh.pop_front();
+            } else {
+                k = static_cast<std::uint32_t>(next_new++);
+                window.emplace_back();
+            }
+            slot(k).fresh = false;
+            ++slot(k).open;
+            begun.push_back({k, systems.domain(k)});
         }
         list.insert(list.begin(), begun.rbegin(), begun.rend());
     };
     std::map<std::uint64_t, Item> in_flight_items;        // job id -> its box, for checkpoints
     std::map<std::uint64_t, JobRecord> in_flight_records;  // job id -> its trace so far
-    auto states = [&] {
-        std::vector<solve::DriveState> s(n);
-        for (std::size_t k = 0; k < n; ++k) s[k].solutions = found[k].sorted(), s[k].stats = stats[k];
-        for (const std::uint32_t k : fresh) s[k].fresh = true;
-        for (const auto& [id, item] : in_flight_items) s[item.instance].boxes.push_back(item.box);
-        for (auto it = list.rbegin(); it != list.rend(); ++it) s[it->instance].boxes.push_back(it->box);
+    auto states = [&] {  // of the window, from instance base on
+        std::vector<solve::DriveState> s(window.size());
+        for (std::size_t j = 0; j < window.size(); ++j)
+            s[j].solutions = window[j].found.sorted(), s[j].stats = window[j].stats, s[j].fresh = window[j].fresh;
+        for (const auto& [id, item] : in_flight_items) s[item.instance - base].boxes.push_back(item.box);
+        for (auto it = list.rbegin(); it != list.rend(); ++it) s[it->instance - base].boxes.push_back(it->box);
         return s;
     };
     auto interrupted = [&] { return control.interrupted && control.interrupted(); };
@@ -89,21 +109,19 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
     // Hands over, in order, the instances whose search is finished (none of their boxes left).
     auto hand_over = [&] {
         if (!control.on_finished) return;
-        for (; next_hand < n && open[next_hand] == 0 &&
-               !std::binary_search(fresh.begin(), fresh.end(), static_cast<std::uint32_t>(next_hand));
-             ++next_hand) {
+        while (!window.empty() && window.front().open == 0 && !window.front().fresh) {
             solve::DriveResult r;
-            r.solutions = found[next_hand].sorted();
-            r.stats = stats[next_hand];
-            found[next_hand] = {};
-            handed[next_hand] = true;
+            r.solutions = window.front().found.sorted();
+            r.stats = window.front().stats;
+            out.batch.handed += r.stats;
             solutions_handed += r.solutions.size();
-            control.on_finished(next_hand, std::move(r));
+            window.pop_front();
+            control.on_finished(base++, std::move(r));
         }
     };
     auto solutions_so_far = [&] {
         std::size_t s = solutions_handed;
-        for (const auto& f : found) s += f.size();
+        for (const Slot& w : window) s += w.found.size();
         return s;
     };
 
@@ -128,14 +146,14 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
         solve::SearchResult r = search->run(item.box, 1);
         me.boxes += r.stats.boxes;
         boxes_done += r.stats.boxes;
-        stats[item.instance] += r.stats;
-        found[item.instance].add(r.solutions);
+        slot(item.instance).stats += r.stats;
+        slot(item.instance).found.add(r.solutions);
         for (const auto& b : r.residual) queue.push_back({item.instance, b});
     }
     list.assign(queue.rbegin(), queue.rend());
     searches.clear();
-    std::fill(open.begin(), open.end(), 0);
-    for (const Item& i : list) ++open[i.instance];
+    for (Slot& w : window) w.open = 0;
+    for (const Item& i : list) ++slot(i.instance).open;
     hand_over();
     // The domains of the instances with boxes out, for the share of the volume left.
     std::map<std::uint32_t, interval::Box> domains;
@@ -160,7 +178,7 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
         if (stopped_by == StopReason::None) {
             if (interrupted()) {
                 stopped_by = StopReason::Interrupted;
-                if (control.on_checkpoint) control.on_checkpoint(states());  // in case the drain is cut short
+                if (control.on_checkpoint) control.on_checkpoint(base, states());  // in case the drain is cut short
                 for (int w = 1; w <= workers; ++w) {
                     comm.send(w, kAbort);
                     ++me.messages_sent;
@@ -183,8 +201,8 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
                                                         : master.bisections_per_job;
                 const Item item = list.back();
                 list.pop_back();
-                if (found[item.instance].covers(item.box)) {
-                    --open[item.instance];
+                if (slot(item.instance).found.covers(item.box)) {
+                    --slot(item.instance).open;
                     hand_over();
                     continue;
                 }
@@ -220,12 +238,13 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
         --in_flight[st->source()];
         --total_in_flight;
         ++me.jobs;
-        stats[r.instance] += r.stats;
+        Slot& of = slot(r.instance);
+        of.stats += r.stats;
         boxes_done += r.stats.boxes;
-        found[r.instance].add(r.solutions);
+        of.found.add(r.solutions);
         for (const auto& b : r.residual) list.push_back({r.instance, b});
-        open[r.instance] += static_cast<std::uint32_t>(r.residual.size());
-        --open[r.instance];
+        of.open += static_cast<std::uint32_t>(r.residual.size());
+        --of.open;
         hand_over();  // its time (the caller's report of an instance) counts as the master's
         const double handled = seconds_since(handle_from);
         handling_s += handled;
@@ -244,18 +263,19 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
 
         if (control.on_progress && seconds_since(t0) >= next_report) {
             next_report = seconds_since(t0) + control.progress_interval_s;
-            solve::Progress p{boxes_before + boxes_done, list.size() + fresh.size(), solutions_so_far(), seconds_since(t0)};
+            const std::size_t not_begun = fresh.size() + (n - next_new);
+            solve::Progress p{boxes_before + boxes_done, list.size() + not_begun, solutions_so_far(), seconds_since(t0)};
             p.busy_workers = 0;
             for (int w = 1; w <= workers; ++w) p.busy_workers += in_flight[w] > 0;
             double left = 0.0;  // the list and the jobs out, each instance's domain counting 1
             domains.clear();  // only those of boxes out now are kept
             for (const Item& i : list) left += solve::volume_share(domain_of(i.instance), i.box);
             for (const auto& [id, i] : in_flight_items) left += solve::volume_share(domain_of(i.instance), i.box);
-            p.volume_left = (left + static_cast<double>(fresh.size())) / static_cast<double>(n);
+            p.volume_left = (left + static_cast<double>(not_begun)) / static_cast<double>(n);
             control.on_progress(p);
         }
         if (control.on_checkpoint && stopped_by == StopReason::None && seconds_since(t0) >= next_checkpoint) {
-            control.on_checkpoint(states());
+            control.on_checkpoint(base, states());
             next_checkpoint = seconds_since(t0) + control.checkpoint_interval_s;
         }
     }
@@ -273,18 +293,17 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
     me.cpu_s = process_cpu_seconds() - cpu_at_start;
     me.max_rss_kb = peak_rss_kb();  // the caller updates it after the report
     solve::BatchResult& batch = out.batch;
-    batch.stopped_by = list.empty() && fresh.empty() ? StopReason::None : stopped_by;  // what was out may have finished it
+    batch.stopped_by = list.empty() && all_begun() ? StopReason::None : stopped_by;  // what was out may have finished it
     batch.solve_s = seconds_since(t0);
-    const std::vector<solve::DriveState> final_states = states();
-    for (std::size_t k = 0; k < n; ++k) {
+    batch.first = base, batch.size = n;
+    for (solve::DriveState& s : states()) {
         solve::DriveResult r;
-        r.solutions = final_states[k].solutions;
-        r.pending = final_states[k].boxes;
-        r.fresh = final_states[k].fresh;
-        r.stats = stats[k];
+        r.solutions = std::move(s.solutions);
+        r.pending = std::move(s.boxes);
+        r.fresh = s.fresh;
+        r.stats = s.stats;
         r.stopped_by = r.pending_count() == 0 ? StopReason::None : batch.stopped_by;
         r.solve_s = batch.solve_s;
-        r.handed_over = handed[k];
         batch.instances.push_back(std::move(r));
     }
     out.master_s_per_job = me.jobs ? handling_s / static_cast<double>(me.jobs) : 0.0;

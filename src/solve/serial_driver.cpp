@@ -11,10 +11,9 @@ SerialDriver::SerialDriver(std::vector<const System*> systems, const SearchOptio
     : owned_(std::make_unique<SystemList>(std::move(systems))), systems_(owned_.get()), options_(options) {}
 
 DriveResult SerialDriver::run(DriveState start, const DriveControl& control, std::uint64_t bisections_per_chunk) {
-    std::vector<DriveState> starts(systems_->size());
-    starts[0] = std::move(start);
+    std::vector<DriveState> starts(1, std::move(start));
     BatchResult r = run_batch(std::move(starts), control, bisections_per_chunk);
-    return std::move(r.instances[0]);
+    return r.instances.empty() ? DriveResult{} : std::move(r.instances[0]);  // empty: handed over
 }
 
 BatchResult SerialDriver::run_batch(std::vector<DriveState> starts, const DriveControl& control,
@@ -25,45 +24,48 @@ BatchResult SerialDriver::run_batch(std::vector<DriveState> starts, const DriveC
     double next_report = control.progress_interval_s;
     double next_checkpoint = control.checkpoint_interval_s;
 
+    const std::size_t n = systems_->size();
+    const std::size_t first = std::min(control.handed_over, n);
+    if (starts.size() > n - first) starts.resize(n - first);
+    // starts[k - first] is instance k's; the instances after the last were not begun.
+    auto start_of = [&](std::size_t k) { return k - first < starts.size() ? &starts[k - first] : nullptr; };
     BatchResult out;
-    out.instances.resize(starts.size());
+    out.first = first, out.size = n;
     std::uint64_t boxes_before = 0, boxes_done = 0;
     std::size_t solutions_finished = 0;  // of the instances done
-    std::size_t later_boxes = 0;         // of the instances after the one searched
+    std::size_t later_boxes = n - first - starts.size();  // of the instances after the one searched
     for (const DriveState& s : starts) boxes_before += s.stats.boxes, later_boxes += s.fresh ? 1 : s.boxes.size();
     // The share of the domains' volume left in the instances after k (each domain counting 1):
     // summed once per progress line, a fresh instance counting 1 without its domain.
     auto later_volume = [&](std::size_t k) {
-        double left = 0.0;
-        for (std::size_t j = k + 1; j < starts.size(); ++j) {
-            if (starts[j].fresh) left += 1.0;
-            else if (!starts[j].boxes.empty()) {
+        double left = static_cast<double>(n - first - starts.size());
+        for (std::size_t j = k + 1; j - first < starts.size(); ++j) {
+            if (starts[j - first].fresh) left += 1.0;
+            else if (!starts[j - first].boxes.empty()) {
                 const interval::Box domain = systems_->domain(j);
-                for (const interval::Box& b : starts[j].boxes) left += volume_share(domain, b);
+                for (const interval::Box& b : starts[j - first].boxes) left += volume_share(domain, b);
             }
         }
         return left;
     };
-    for (std::size_t k = 0; k < starts.size(); ++k) {
-        DriveResult& r = out.instances[k];
-        if (k < control.handed_over) {  // an earlier run's
-            r.handed_over = true;
-            continue;
-        }
-        later_boxes -= starts[k].fresh ? 1 : starts[k].boxes.size();
-        r.stats = starts[k].stats;
+    for (std::size_t k = first; k < n; ++k) {
+        DriveState begun = DriveState::start();
+        if (DriveState* s = start_of(k)) begun = std::move(*s), *s = DriveState{};
+        DriveResult r;
+        later_boxes -= begun.fresh ? 1 : begun.boxes.size();
+        r.stats = begun.stats;
         SolutionSet found;
-        found.add(starts[k].solutions);
+        found.add(begun.solutions);
         // Depth first: the list is a stack (back = next), and a chunk's residual boxes go back on
         // top in order.
-        std::vector<interval::Box> boxes = std::move(starts[k].boxes);
+        std::vector<interval::Box> boxes = std::move(begun.boxes);
         std::reverse(boxes.begin(), boxes.end());
-        bool fresh = starts[k].fresh;
+        bool fresh = begun.fresh;
         auto states = [&] {
             std::vector<DriveState> all;
-            for (std::size_t j = 0; j < k; ++j) all.push_back(out.instances[j].state());
+            for (const DriveResult& held : out.instances) all.push_back(held.state());
             all.push_back({{boxes.rbegin(), boxes.rend()}, found.sorted(), r.stats, fresh});
-            for (std::size_t j = k + 1; j < starts.size(); ++j) all.push_back(starts[j]);
+            for (std::size_t j = k + 1; start_of(j); ++j) all.push_back(*start_of(j));
             return all;
         };
         std::shared_ptr<const System> system;  // taken when the first box is searched
@@ -93,11 +95,11 @@ BatchResult SerialDriver::run_batch(std::vector<DriveState> starts, const DriveC
                 Progress p{boxes_before + boxes_done, boxes.size() + later_boxes, solutions_finished + found.size(), elapsed()};
                 double left = later_volume(k);
                 for (const interval::Box& b : boxes) left += volume_share(domain, b);
-                p.volume_left = left / static_cast<double>(starts.size());
+                p.volume_left = left / static_cast<double>(n);
                 control.on_progress(p);
             }
             if (control.on_checkpoint && elapsed() >= next_checkpoint) {
-                control.on_checkpoint(states());
+                control.on_checkpoint(out.first, states());
                 next_checkpoint = elapsed() + control.checkpoint_interval_s;
             }
         }
@@ -106,17 +108,19 @@ BatchResult SerialDriver::run_batch(std::vector<DriveState> starts, const DriveC
         r.fresh = fresh;
         r.stopped_by = r.pending_count() == 0 ? StopReason::None : out.stopped_by;
         solutions_finished += r.solutions.size();
-        if (control.on_finished && r.pending_count() == 0) {  // the instances are taken in order
-            const SearchStats kept = r.stats;
+        if (control.on_finished && r.pending_count() == 0 && out.instances.empty()) {  // the instances are taken in order
+            out.handed += r.stats;
+            out.first = k + 1;
             control.on_finished(k, std::move(r));
-            r = DriveResult{};
-            r.stats = kept, r.handed_over = true;
+        } else {
+            out.instances.push_back(std::move(r));
         }
-        if (out.stopped_by != StopReason::None) {  // the instances not reached keep their start
-            for (std::size_t j = k + 1; j < starts.size(); ++j) {
-                DriveResult& later = out.instances[j];
-                later = {starts[j].solutions, starts[j].boxes, starts[j].stats, StopReason::None, 0.0, starts[j].fresh};
+        if (out.stopped_by != StopReason::None) {  // the instances reached by none keep their start
+            for (std::size_t j = k + 1; start_of(j); ++j) {
+                const DriveState& s = *start_of(j);
+                DriveResult later{s.solutions, s.boxes, s.stats, StopReason::None, 0.0, s.fresh};
                 if (later.pending_count() > 0) later.stopped_by = out.stopped_by;
+                out.instances.push_back(std::move(later));
             }
             break;
         }

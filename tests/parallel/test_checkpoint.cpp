@@ -62,7 +62,7 @@ std::vector<solve::DriveState> snapshots_of_a_full_run(solve::DriveResult& full)
     std::vector<solve::DriveState> all;
     solve::DriveControl control;
     control.checkpoint_interval_s = 0.0;
-    control.on_checkpoint = [&](const std::vector<solve::DriveState>& s) { all.push_back(s.at(0)); };
+    control.on_checkpoint = [&](std::size_t, const std::vector<solve::DriveState>& s) { all.push_back(s.at(0)); };
     solve::SerialDriver driver(example2().system(), {});
     full = driver.run({{example2().canonical_domain()}, {}, {}}, control);
     return all;
@@ -183,26 +183,31 @@ TEST_CASE("a batch stopped early saves the instances it did not reach as fresh, 
     solve::SerialDriver driver(std::vector<const solve::System*>{&s, &s, &s}, {});
     solve::DriveControl control;
     control.limits.max_boxes = full.stats.boxes + 100;  // into the second instance
-    const solve::BatchResult cut = driver.run_batch(std::vector<solve::DriveState>(3, solve::DriveState::start()), control);
+    const solve::BatchResult cut = driver.run_batch({}, control);  // none given: none begun
     REQUIRE(cut.stopped_by == solve::StopReason::MaxBoxes);
     CHECK(cut.instances[0].complete());
     CHECK_FALSE(cut.instances[1].fresh);
     CHECK_FALSE(cut.instances[1].pending.empty());
-    CHECK(cut.instances[2].fresh);
-    CHECK(cut.instances[2].pending.empty());
-    CHECK(cut.instances[2].pending_count() == 1);
-    CHECK(cut.instances[2].stopped_by == solve::StopReason::MaxBoxes);
+    REQUIRE(cut.instances.size() == 2);  // the third, not begun, is not held
+    CHECK(cut.size == 3);
+    CHECK(cut.not_begun() == 1);
+    const solve::DriveResult third = cut.instance(2);
+    CHECK(third.fresh);
+    CHECK(third.pending.empty());
+    CHECK(third.pending_count() == 1);
+    CHECK(third.stopped_by == solve::StopReason::MaxBoxes);
     CHECK(cut.pending() == cut.instances[1].pending.size() + 1);
     const fs::path file = dir.path / "batch.checkpoint";
-    parallel::write_checkpoint(file, {"p", "c", cut.states()});
-    const std::vector<solve::DriveState> back = parallel::read_checkpoint(file).states;
-    REQUIRE(back.size() == 3);
+    parallel::write_checkpoint(file, {"p", "c", cut.states(), 0, {}, cut.not_begun()});
+    const parallel::Checkpoint read = parallel::read_checkpoint(file);
+    const std::vector<solve::DriveState> back = read.states;
+    REQUIRE(back.size() == 2);
+    CHECK(read.not_begun == 1);
     CHECK_FALSE(back[0].fresh);
     CHECK_FALSE(back[1].fresh);
-    CHECK(back[2].fresh);
-    CHECK(back[2].boxes.empty());
     const solve::BatchResult rest = driver.run_batch(back);
     REQUIRE(rest.complete());
+    REQUIRE(rest.instances.size() == 3);
     for (const solve::DriveResult& r : rest.instances) CHECK(same_solutions(r.solutions, full.solutions, 1e-9));
     CHECK(rest.instances[2].stats.boxes == full.stats.boxes);  // searched from its whole domain
 }
@@ -225,11 +230,11 @@ TEST_CASE("a checkpoint keeps a stream's record, and the unbegun searches at its
     const parallel::Checkpoint back = parallel::read_checkpoint(file);
     CHECK(back.first == 12345);
     CHECK(back.output == "{\"written\": 7}");
-    REQUIRE(back.states.size() == states.size());
+    REQUIRE(back.states.size() == 2);  // the rest as a count
+    CHECK(back.not_begun == 100000);
     CHECK(back.states[0].boxes.size() == mid.boxes.size());
     CHECK(back.states[1].fresh);
     CHECK(back.states[1].solutions.size() == mid.solutions.size());
-    for (std::size_t k = 2; k < back.states.size(); ++k) REQUIRE((back.states[k].fresh && back.states[k].boxes.empty()));
 }
 
 TEST_CASE("the serial driver hands each finished instance over once, in order, and skips those handed over before",
@@ -246,22 +251,21 @@ TEST_CASE("the serial driver hands each finished instance over once, in order, a
         CHECK(same_solutions(r.solutions, full.solutions, 1e-9));
     };
     control.limits.max_boxes = 2 * full.stats.boxes + 100;  // into the third instance
-    const solve::BatchResult cut = driver.run_batch(std::vector<solve::DriveState>(4, solve::DriveState::start()), control);
+    const solve::BatchResult cut = driver.run_batch({}, control);  // none given: none begun
     CHECK(order == std::vector<std::size_t>{0, 1});
-    CHECK(cut.instances[0].handed_over);
-    CHECK(cut.instances[0].solutions.empty());
-    CHECK(cut.instances[0].stats.boxes == full.stats.boxes);  // the counters stay
-    CHECK_FALSE(cut.instances[2].handed_over);
-    // Resumed with the first two handed over before: placeholders, neither searched nor handed.
-    std::vector<solve::DriveState> from = cut.states();
-    from[0] = from[1] = solve::DriveState{};
+    CHECK(cut.first == 2);  // the two handed over are not held
+    CHECK(cut.handed.boxes == 2 * full.stats.boxes);  // their counters are
+    REQUIRE(cut.instances.size() == 1);  // the third, begun; the fourth not begun
+    CHECK(cut.not_begun() == 1);
+    // Resumed from the third: the first two are neither searched nor handed over again.
     control.limits = {};
-    control.handed_over = 2;
+    control.handed_over = cut.first;
     order.clear();
-    const solve::BatchResult rest = driver.run_batch(from, control);
+    const solve::BatchResult rest = driver.run_batch(cut.states(), control);
     CHECK(rest.complete());
     CHECK(order == std::vector<std::size_t>{2, 3});
-    CHECK(rest.instances[0].handed_over);
-    CHECK(rest.instances[0].stats.boxes == 0);
-    CHECK(rest.instances[3].stats.boxes == full.stats.boxes);
+    CHECK(rest.instances.empty());
+    CHECK(rest.first == 4);
+    CHECK(rest.stats().boxes == rest.handed.boxes);
+    CHECK(rest.handed.boxes > full.stats.boxes + cut.instances[0].stats.boxes);  // the third's from before, and the fourth
 }

@@ -72,12 +72,12 @@ public:
     // After a checkpoint holding state() was written: the killed run's folder taken over can go
     // (it is no longer the only record), and ours must outlive a failure of this run.
     void checkpointed();
-    // The checkpoint's searches, from first() on: the driver's `all`, with those handed over but
-    // not written in their place.
+    // The checkpoint's searches, from first() on: those handed over but not written, then the
+    // driver's (`all`, from the driver's first on).
     std::vector<solve::DriveState> unwritten(const std::vector<solve::DriveState>& all) const;
     // Why a lift stopped (None: none did).
     solve::StopReason stopped() const { return stopped_; }
-    // After the search: writes the instances not written (those of a stopped search with the
+    // After the search (`result` from the driver's first on): writes the instances not written (those of a stopped search with the
     // solutions found; after a stopped lift without), closes the files (registered with the
     // output folder) and puts the counts, stats and instances' summaries into `summary`. Call
     // state() no more.

@@ -40,6 +40,7 @@ struct RunReport {
     std::vector<BranchRow> branches;
 };
 
+// `result` must hold every instance (first 0: nothing handed over); those not begun are added.
 // After a complete search the lift and the report obey `stop` (may be empty: never stops); when
 // it stops, the instances not fully reported get its reason and no solutions. After a stopped
 // search the solutions found so far are reported in full (their lift is not stoppable).

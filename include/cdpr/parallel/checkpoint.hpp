@@ -26,12 +26,14 @@ public:
 struct Checkpoint {
     std::string problem;      // identifies the problem it belongs to
     std::string config;       // the config file it was written for, as given (for messages)
-    // One per instance from `first` on: a streamed batch (io/batch_stream.hpp) has written the
+    // One per search from `first` on: a streamed batch (io/batch_stream.hpp) has written the
     // instances before, and `output` (its state, text) says what it wrote. The searches not begun
-    // at the end are saved as their count, so an unreached part of a batch costs nothing.
+    // at the end are saved as their count (read back as `not_begun`, not as states), so the
+    // unreached part of a batch costs nothing.
     std::vector<solve::DriveState> states;
     std::uint64_t first = 0;
     std::string output;
+    std::uint64_t not_begun = 0;  // after `states`
 };
 
 // Returns the file's size. Throws CheckpointError when the file cannot be written (the old one

@@ -58,54 +58,74 @@ struct DriveResult {
     StopReason stopped_by = StopReason::None;
     double solve_s = 0.0;                // this run only
     bool fresh = false;                  // never begun (a stopped batch): its whole domain is pending
-    bool handed_over = false;            // given to DriveControl::on_finished: no solutions kept
 
     bool complete() const { return stopped_by == StopReason::None; }
     std::size_t pending_count() const { return fresh ? 1 : pending.size(); }
-    DriveState state() const { return {pending, solutions, stats, fresh}; }  // handed over: a placeholder
+    DriveState state() const { return {pending, solutions, stats, fresh}; }
 };
 
 struct DriveControl {
     Limits limits;
     std::function<void(const Progress&)> on_progress;  // may be empty
     double progress_interval_s = 1.0;
-    // Called with the whole state (one DriveState per instance) about every
-    // checkpoint_interval_s seconds (may be empty); a driver that cannot stop at once when
-    // interrupted (the master waits for its workers) also calls it then. The final state is the
-    // caller's to save (BatchResult::states()).
-    std::function<void(const std::vector<DriveState>&)> on_checkpoint;
+    // Called with the whole state about every checkpoint_interval_s seconds (may be empty): one
+    // DriveState per instance from `first` on (those before were handed over, those after the
+    // last not begun); a driver that cannot stop at once when interrupted (the master waits for
+    // its workers) also calls it then. The final state is the caller's to save
+    // (BatchResult::first, BatchResult::states()).
+    std::function<void(std::size_t first, const std::vector<DriveState>& states)> on_checkpoint;
     double checkpoint_interval_s = std::numeric_limits<double>::infinity();
     // Polled between chunks (e.g. a signal flag): true stops the run as a limit does, soon.
     std::function<bool()> interrupted;
     // Called once per instance as soon as its search is finished (nothing left to search) and
-    // every instance before it was handed over: in index order (may be empty). The solutions are
-    // the callback's; the driver keeps the instance's counters only (DriveResult::handed_over).
+    // every instance before it was handed over: in index order (may be empty). The result is the
+    // callback's; the driver keeps nothing of it (BatchResult::handed: its counters), so a batch
+    // holds the instances between the last one handed over and the last one begun only.
     std::function<void(std::size_t instance, DriveResult&& result)> on_finished;
-    // The instances below this index were handed over by an earlier run: their starts are
-    // placeholders (DriveState{}), neither searched nor handed over again.
+    // The instances below this index were handed over by an earlier run: the starts given to the
+    // driver begin with this one's, and are neither searched nor handed over again.
     std::size_t handed_over = 0;
 };
 
+// A batch's results: instances[j] is instance first + j. Those before `first` were handed over
+// (DriveControl::on_finished; their counters are summed in `handed`), those after the last held
+// were not begun (their whole domain pending, stopped by the batch's reason).
 struct BatchResult {
-    std::vector<DriveResult> instances;  // one per system, in order; each stopped_by None when finished
+    std::vector<DriveResult> instances;  // each stopped_by None when finished
+    std::size_t first = 0;
+    std::size_t size = 0;                // instances in the batch
+    SearchStats handed;                  // of the instances handed over in this run
     StopReason stopped_by = StopReason::None;
     double solve_s = 0.0;
 
     bool complete() const { return stopped_by == StopReason::None; }
+    std::size_t not_begun() const { return size - first - instances.size(); }
+    // The states from instance `first` on, those not begun left out.
     std::vector<DriveState> states() const {
         std::vector<DriveState> s;
         for (const DriveResult& r : instances) s.push_back(r.state());
         return s;
     }
     SearchStats stats() const {
-        SearchStats t;
+        SearchStats t = handed;
         for (const DriveResult& r : instances) t += r.stats;
         return t;
     }
     std::size_t pending() const {
-        std::size_t n = 0;
+        std::size_t n = not_begun();
         for (const DriveResult& r : instances) n += r.pending_count();
         return n;
+    }
+    // Instance k (from `first` on): held, or not begun.
+    DriveResult instance(std::size_t k) const {
+        if (k - first < instances.size()) return instances[k - first];
+        DriveResult r;
+        r.fresh = true, r.stopped_by = stopped_by;
+        return r;
+    }
+    // Holds every instance from `first` on: those not begun added.
+    void fill() {
+        while (instances.size() < size - first) instances.push_back(instance(first + instances.size()));
     }
 };
 
