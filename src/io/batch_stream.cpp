@@ -278,7 +278,6 @@ std::vector<solve::DriveState> BatchStream::unwritten(const std::vector<solve::D
 }
 
 void BatchStream::finish(const solve::BatchResult& result, RunSummary& summary) {
-    finished_ = true;
     RunSummary totals = state_.totals;
     std::uint64_t written = state_.instances;
     // The searches from first(): those held, then the driver's (a stopped search's, then those

@@ -84,6 +84,9 @@ SHRINK = {
         ("scripts/bench-parallel --repeat 1 --n 10000", "1 run per measurement, one N"),
     "scripts/bench-parallel configs/example1_batch.yaml":
         ("scripts/bench-parallel configs/example1_batch.yaml --repeat 1 --n 10000", "1 run per measurement, one N"),
+    "for K in 2 3; do for r in 1 2 3; do scripts/mpirun-cdpr -np $K solve configs/example2_map.yaml --out results/model/map-K$K-r$r --trace --quiet; done; done":
+        ("for K in 2 3; do scripts/mpirun-cdpr -np $K solve configs/example2_map.yaml --out results/model/map-K$K-r1 --trace --quiet; done",
+         "one repetition (the full loop takes ~45 s)"),
     "scripts/bench-batch-memory --counts 1000 10000 100000 1000000 --complete 1000 --timed 120":
         ("scripts/bench-batch-memory --counts 1000 --complete 0", "one size, stopped runs only (the full one takes ~6 min)"),
     "build/tests/bench/bench_formulations":

@@ -108,7 +108,6 @@ private:
     std::uint64_t lift_boxes_ = 0;   // of the searches lifted before
     std::uint64_t search_peak_ = 0;  // of the search being lifted
     std::filesystem::path taken_over_;  // the killed run's folder, removed at the first checkpoint
-    bool finished_ = false;
 };
 
 }  // namespace cdpr::io
