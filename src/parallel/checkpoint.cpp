@@ -112,6 +112,8 @@ Checkpoint read_checkpoint(const fs::path& file) {
         c.states.resize(count);
         for (solve::DriveState& s : c.states) ar >> s;
         ar >> fresh_tail;  // not begun: left out (a driver begins the searches after the last given)
+        if (fresh_tail > (std::uint64_t{1} << 40) || c.first > (std::uint64_t{1} << 40))
+            fail(file, "the checkpoint is damaged (too many searches)");
         c.not_begun = fresh_tail;
     } catch (const std::exception& e) {
         fail(file, std::string("the checkpoint cannot be read (") + e.what() + ")");

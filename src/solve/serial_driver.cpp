@@ -11,9 +11,16 @@ SerialDriver::SerialDriver(std::vector<const System*> systems, const SearchOptio
     : owned_(std::make_unique<SystemList>(std::move(systems))), systems_(owned_.get()), options_(options) {}
 
 DriveResult SerialDriver::run(DriveState start, const DriveControl& control, std::uint64_t bisections_per_chunk) {
-    std::vector<DriveState> starts(1, std::move(start));
-    BatchResult r = run_batch(std::move(starts), control, bisections_per_chunk);
-    return r.instances.empty() ? DriveResult{} : std::move(r.instances[0]);  // empty: handed over
+    // The other systems' starts: nothing to search (an instance with no box left).
+    std::vector<DriveState> starts(systems_->size());
+    starts[0] = std::move(start);
+    DriveControl first_only = control;
+    first_only.handed_over = 0;
+    BatchResult r = run_batch(std::move(starts), first_only, bisections_per_chunk);
+    if (r.first == 0) return std::move(r.instances[0]);
+    DriveResult handed;  // given to on_finished: its counters
+    handed.stats = r.handed, handed.solve_s = r.solve_s;
+    return handed;
 }
 
 BatchResult SerialDriver::run_batch(std::vector<DriveState> starts, const DriveControl& control,
@@ -38,7 +45,7 @@ BatchResult SerialDriver::run_batch(std::vector<DriveState> starts, const DriveC
     // The share of the domains' volume left in the instances after k (each domain counting 1):
     // summed once per progress line, a fresh instance counting 1 without its domain.
     auto later_volume = [&](std::size_t k) {
-        double left = static_cast<double>(n - first - starts.size());
+        double left = static_cast<double>(n - std::max(first + starts.size(), k + 1));  // not begun
         for (std::size_t j = k + 1; j - first < starts.size(); ++j) {
             if (starts[j - first].fresh) left += 1.0;
             else if (!starts[j - first].boxes.empty()) {

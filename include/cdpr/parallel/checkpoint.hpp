@@ -32,7 +32,7 @@ struct Checkpoint {
     // unreached part of a batch costs nothing.
     std::vector<solve::DriveState> states;
     std::uint64_t first = 0;
-    std::string output;
+    std::string output{};
     std::uint64_t not_begun = 0;  // after `states`
 };
 

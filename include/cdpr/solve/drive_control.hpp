@@ -99,7 +99,7 @@ struct BatchResult {
     double solve_s = 0.0;
 
     bool complete() const { return stopped_by == StopReason::None; }
-    std::size_t not_begun() const { return size - first - instances.size(); }
+    std::size_t not_begun() const { return size > first + instances.size() ? size - first - instances.size() : 0; }
     // The states from instance `first` on, those not begun left out.
     std::vector<DriveState> states() const {
         std::vector<DriveState> s;
@@ -125,7 +125,7 @@ struct BatchResult {
     }
     // Holds every instance from `first` on: those not begun added.
     void fill() {
-        while (instances.size() < size - first) instances.push_back(instance(first + instances.size()));
+        for (std::size_t k = not_begun(); k > 0; --k) instances.push_back(instance(first + instances.size()));
     }
 };
 
