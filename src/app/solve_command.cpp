@@ -1,7 +1,8 @@
 // cdpr-dgp solve: load and check the config (every rank, agreeing before any work), search the
 // whole domain or go on from a checkpoint (serially with one rank; with K > 1 ranks rank 0 is
 // the master and the others workers), saving checkpoints on the way, map the solutions back to
-// the input frame, and write the output folder in one go.
+// the input frame and write the output folder: a batch that is not a path as its instances finish
+// (io/batch_stream.hpp), any other run at the end; the folder is moved into place at the end.
 #include <chrono>
 #include <cstdlib>
 #include <optional>

@@ -2,7 +2,8 @@
 // summary.json (schema 2: counts.boundary and counts.verified, csv_schema): what was run, how it ended and how long it took. Top-level keys:
 // schema, csv_schema (of solutions.csv), status, counts, stats, time, memory, domain, checkpoint, config, provenance, pending (only
 // when a limit or a signal stopped the run), parallel (only when more than one rank ran) and
-// instances (batch runs: one entry per instance; counts, stats and pending are the totals) and
+// instances (batch runs: count, file, and one entry per instance up to kListedInstances; counts,
+// stats and pending are the totals) and
 // path (path batches: the branches' totals).
 #include <array>
 #include <cstddef>
