@@ -48,6 +48,7 @@ endif()
 # io layer: config loading and result writers (the only place YAML and JSON appear).
 target_sources(cdpr_core PRIVATE
   io/batch_stream.cpp
+  io/instance_rows.cpp
   io/config.cpp
   io/output_dir.cpp
   io/problem_cache.cpp

@@ -22,7 +22,7 @@ add_subdirectory(bench)
 
 # io layer (config, writers, output folder) and the end-to-end tests of the cdpr-dgp binary.
 cdpr_unit_tests(io io/test_config.cpp io/test_writers.cpp io/test_output_dir.cpp io/test_shortest_number.cpp
-                io/test_problem_cache.cpp)
+                io/test_problem_cache.cpp io/test_instance_rows.cpp)
 target_compile_definitions(test_io PRIVATE CDPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_subdirectory(e2e)
 add_subdirectory(install)

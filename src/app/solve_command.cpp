@@ -182,8 +182,19 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
     parallel::MasterOptions parallel_options = config.parallel;
     if (args.bisections_per_job) parallel_options.bisections_per_job = *args.bisections_per_job;
     parallel_options.trace = parallel_options.trace || args.trace;
+    // A streamed batch's workers report the whole instances they search in chunks, so the master
+    // only appends their rows (it reports an instance itself only when it was split into jobs).
+    parallel::Reporter reporter;
+    if (streamed(config)) {
+        reporter.searches_per_instance = parallel_options.report_searches = config.problems_per_instance();
+        reporter.report = [&](std::size_t instance, const std::vector<solve::DriveResult>& searches,
+                              const parallel::Reporter::Stop& stop) {
+            const std::optional<io::InstanceRows> rows = io::make_instance_rows(config, systems, instance, searches, stop);
+            return rows ? io::instance_rows_text(*rows) : std::string();
+        };
+    }
     if (!master) {
-        parallel::run_worker(*world, systems, config.options);
+        parallel::run_worker(*world, systems, config.options, reporter);
         return kComplete;
     }
 

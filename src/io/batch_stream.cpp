@@ -11,6 +11,7 @@
 
 #include "cdpr/io/families_csv.hpp"
 #include "cdpr/io/fnv1a.hpp"
+#include "cdpr/io/instance_rows.hpp"
 #include "cdpr/io/solutions_csv.hpp"
 
 namespace cdpr::io {
@@ -19,13 +20,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-// The files, in writing order: solutions.csv, instances.csv, families.csv (slack cables).
-std::vector<std::string> stream_files(const Config& config) {
-    std::vector<std::string> f = {"solutions.csv", "instances.csv"};
-    if (config.slack_cables) f.push_back("families.csv");
-    return f;
-}
 
 // The terminal table's rows, when summary.json does not list every instance.
 constexpr std::size_t kTableRows = 50;
@@ -40,28 +34,6 @@ solve::SearchStats stats_from(const json& j) {
                                &s.discarded, &s.beyond_cap, &s.certified,    &s.uncertain};
     for (std::size_t i = 0; i < 8; ++i) *fields[i] = j.at(i).get<std::uint64_t>();
     return s;
-}
-
-json instance_json(const InstanceSummary& i) {
-    return {{"lengths", i.lengths},         {"status", i.status},   {"certified", i.certified},
-            {"uncertain", i.uncertain},     {"boundary", i.boundary}, {"verified", i.verified},
-            {"boxes", i.boxes},             {"pending_boxes", i.pending_boxes}, {"by_taut", i.by_taut},
-            {"family_arcs", i.family_arcs}};
-}
-
-InstanceSummary instance_from(const json& j) {
-    InstanceSummary i;
-    j.at("lengths").get_to(i.lengths);
-    j.at("status").get_to(i.status);
-    j.at("certified").get_to(i.certified);
-    j.at("uncertain").get_to(i.uncertain);
-    j.at("boundary").get_to(i.boundary);
-    j.at("verified").get_to(i.verified);
-    j.at("boxes").get_to(i.boxes);
-    j.at("pending_boxes").get_to(i.pending_boxes);
-    j.at("by_taut").get_to(i.by_taut);
-    j.at("family_arcs").get_to(i.family_arcs);
-    return i;
 }
 
 [[noreturn]] void refuse(const fs::path& file, const std::string& why) {
@@ -105,7 +77,7 @@ std::string stream_state_text(const StreamState& s) {
     json files = json::array();
     for (const StreamState::File& f : s.files) files.push_back({{"name", f.name}, {"bytes", f.bytes}, {"hash", f.hash}});
     json listed = json::array();
-    for (const InstanceSummary& i : s.totals.instances) listed.push_back(instance_json(i));
+    for (const InstanceSummary& i : s.totals.instances) listed.push_back(instance_summary_json(i));
     const RunSummary& t = s.totals;
     return json{{"dir", s.dir},
                 {"folder", s.folder},
@@ -139,7 +111,7 @@ StreamState stream_state_from_text(const std::string& text) {
         j.at("by_taut").get_to(t.by_taut);
         j.at("family_arcs").get_to(t.family_arcs);
         t.stats = stats_from(j.at("stats"));
-        for (const json& i : j.at("listed")) t.instances.push_back(instance_from(i));
+        for (const json& i : j.at("listed")) t.instances.push_back(instance_summary_from(i));
     } catch (const json::exception& e) {
         throw ConfigError(std::string("--resume: the checkpoint's record of the rows written cannot be read (") + e.what() + ")");
     }
@@ -149,7 +121,7 @@ StreamState stream_state_from_text(const std::string& text) {
 BatchStream::BatchStream(const Config& config, const ProblemCache& problems, OutputDir& out, const std::string& resumed,
                          Stop stop)
     : config_(config), problems_(problems), out_(out), stop_(std::move(stop)), per_(config.problems_per_instance()) {
-    const std::vector<std::string> names = stream_files(config);
+    const std::vector<std::string> names = instance_row_files(config);
     if (resumed.empty()) {
         for (const std::string& n : names) state_.files.push_back({n, 0, kFnv1aStart});
         open_files(true);
@@ -207,50 +179,35 @@ void BatchStream::append(std::size_t i, const std::string& text) {
     a.record->hash = fnv1a64(a.record->hash, text);
 }
 
-bool BatchStream::write_instance(std::size_t instance, std::vector<solve::DriveResult>& searches, const model::LiftStop& lift,
-                                 RunSummary& totals, std::uint64_t& written) {
-    InstanceReport report;
-    for (std::size_t j = 0; j < per_; ++j) {
-        const std::size_t k = instance * per_ + j;
-        std::optional<std::vector<model::ReportedSolution>> reported =
-            stopped_ == solve::StopReason::None ? report_search(config_, problems_, k, searches[j].solutions, lift)
-                                                 : std::vector<model::ReportedSolution>{};
-        lift_boxes_ += search_peak_, search_peak_ = 0;
-        if (!reported) return false;
-        add_search(config_, k, searches[j], *reported, report);
-    }
-    finish_instance(config_, instance, report);
-    std::ostringstream rows;
-    write_instance_solutions(rows, instance, config_.lengths[instance], report.solutions);
-    append(0, rows.str());
-    rows.str("");
-    write_instance_row(rows, instance, report.summary, config_.slack_cables);
-    append(1, rows.str());
-    if (config_.slack_cables) {
-        rows.str("");
-        write_instance_families(rows, instance, report.families, config_.instance(instance).instance, true);
-        append(2, rows.str());
-    }
-    add_to_totals(report.summary, totals);
-    for (std::size_t j = 0; j < per_; ++j) totals.stats += searches[j].stats;
+void BatchStream::append_rows(const InstanceRows& rows, const std::vector<solve::DriveResult>& searches, RunSummary& totals,
+                              std::uint64_t& written) {
+    for (std::size_t f = 0; f < rows.files.size(); ++f) append(f, rows.files[f]);
+    add_to_totals(rows.summary, totals);
+    for (const solve::DriveResult& r : searches) totals.stats += r.stats;
     const std::size_t n = config_.lengths.size();
-    if (totals.instances.size() < (n <= kListedInstances ? n : kTableRows)) totals.instances.push_back(report.summary);
+    if (totals.instances.size() < (n <= kListedInstances ? n : kTableRows)) totals.instances.push_back(rows.summary);
     ++written;
-    return true;
 }
 
 void BatchStream::add(std::size_t k, solve::DriveResult&& r) {
     held_.push_back(std::move(r));
     if (stopped_ != solve::StopReason::None || held_.size() < per_) return;
-    const model::LiftStop lift = [&](std::uint64_t boxes) {
-        search_peak_ = std::max(search_peak_, boxes);
-        stopped_ = stop_ ? stop_(lift_boxes_ + search_peak_) : solve::StopReason::None;
-        return stopped_ != solve::StopReason::None;
-    };
     const std::size_t instance = k / per_;
-    std::vector<solve::DriveResult> searches(std::make_move_iterator(held_.begin()), std::make_move_iterator(held_.end()));
+    std::optional<InstanceRows> rows;
+    if (!held_.back().report.empty()) {  // reported by a worker
+        rows = instance_rows_from_text(held_.back().report);
+        if (rows->files.size() != files_.size()) throw ConfigError("an instance's rows from a worker do not fit this batch");
+    } else {
+        const model::LiftStop lift = [&](std::uint64_t boxes) {
+            stopped_ = stop_ ? stop_(lift_boxes_ + boxes) : solve::StopReason::None;
+            return stopped_ != solve::StopReason::None;
+        };
+        rows = make_instance_rows(config_, problems_, instance, held_, lift);
+        if (!rows) return;  // held, for the checkpoint
+    }
+    lift_boxes_ += rows->lift_boxes;
+    append_rows(*rows, held_, state_.totals, state_.instances);
     held_.clear();
-    if (!write_instance(instance, searches, lift, state_.totals, state_.instances)) held_ = std::move(searches);
 }
 
 void BatchStream::checkpointed() {
@@ -289,7 +246,10 @@ void BatchStream::finish(const solve::BatchResult& result, RunSummary& summary) 
         // After a stopped lift nothing more is lifted: those searches are not all reported.
         if (stopped_ != solve::StopReason::None) searches.back().stopped_by = stopped_;
         if (searches.size() < per_) continue;
-        write_instance(k / per_, searches, {}, totals, written);  // a stopped search's lifts are not stoppable
+        // A stopped search's lifts are not stoppable; after a stopped lift nothing is lifted.
+        const std::optional<InstanceRows> rows =
+            make_instance_rows(config_, problems_, k / per_, searches, {}, stopped_ == solve::StopReason::None);
+        append_rows(*rows, searches, totals, written);
         searches.clear();
     }
     for (Appender& a : files_) {

@@ -32,9 +32,15 @@ struct Item {
 struct Slot {
     solve::SolutionSet found;
     solve::SearchStats stats;
-    std::uint32_t open = 0;  // its boxes on the list or out in jobs
+    std::uint32_t open = 0;  // its boxes on the list or out in jobs (a chunk: 1)
     bool fresh = false;      // not begun yet
+    bool chunked = false;    // out in a chunk, no result yet (a checkpoint: not begun)
+    std::string report;      // its instance's report, made by a worker (DriveResult::report)
 };
+
+// A chunk's instances: about a quarter of each worker's share of those left, so chunks shrink
+// towards the end (guided self-scheduling) and the last ones finish together.
+constexpr std::size_t kMaxChunkInstances = 16;
 
 }  // namespace
 
@@ -73,6 +79,12 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
     }
     starts.clear();
     auto all_begun = [&] { return fresh.empty() && next_new == n; };
+    // Chunks: the instances not begun go out whole, a few to a job, searched and reported by the
+    // worker, when there are enough of them to keep every worker's slots filled twice over.
+    const std::size_t per = std::max<std::size_t>(1, master.report_searches);
+    const std::size_t slots = static_cast<std::size_t>(workers) * static_cast<std::size_t>(master.jobs_in_flight);
+    const bool chunks = master.report_searches > 0 && (n - next_new) / per >= 2 * slots;
+    std::size_t chunked_out = 0;  // searches out in chunks
     // Begins fresh instances while the list holds fewer than `boxes` boxes: their domains go
     // under the boxes of the instances begun before, the lowest index nearest the top, so the
     // instances are taken in order.
@@ -84,6 +96,8 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
             if (!fresh.empty()) {
                 k = fresh.front();
                 fresh.pop_front();
+            } else if (chunks && next_new % per == 0) {
+                break;  // the rest go out in chunks
             } else {
                 k = static_cast<std::uint32_t>(next_new++);
                 window.emplace_back();
@@ -99,7 +113,8 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
     auto states = [&] {  // of the window, from instance base on
         std::vector<solve::DriveState> s(window.size());
         for (std::size_t j = 0; j < window.size(); ++j)
-            s[j].solutions = window[j].found.sorted(), s[j].stats = window[j].stats, s[j].fresh = window[j].fresh;
+            s[j].solutions = window[j].found.sorted(), s[j].stats = window[j].stats,
+            s[j].fresh = window[j].fresh || window[j].chunked;
         for (const auto& [id, item] : in_flight_items) s[item.instance - base].boxes.push_back(item.box);
         for (auto it = list.rbegin(); it != list.rend(); ++it) s[it->instance - base].boxes.push_back(it->box);
         return s;
@@ -113,6 +128,7 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
             solve::DriveResult r;
             r.solutions = window.front().found.sorted();
             r.stats = window.front().stats;
+            r.report = std::move(window.front().report);
             out.batch.handed += r.stats;
             solutions_handed += r.solutions.size();
             window.pop_front();
@@ -171,6 +187,35 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
     double next_checkpoint = control.checkpoint_interval_s;
     double handling_s = 0.0;
     const BackoffWait waiter;
+    // Sends worker w the next chunk: whole instances not begun, from next_new on.
+    auto send_chunk = [&](int w) {
+        const std::size_t left = (n - next_new) / per;
+        const std::size_t instances = std::clamp<std::size_t>(left / (4 * slots), 1, kMaxChunkInstances);
+        const std::uint32_t first = static_cast<std::uint32_t>(next_new);
+        const std::uint32_t count = static_cast<std::uint32_t>(std::min(instances * per, n - next_new));
+        for (std::uint32_t i = 0; i < count; ++i) {
+            window.emplace_back();
+            window.back().chunked = true, window.back().open = 1;
+        }
+        next_new += count;
+        chunked_out += count;
+        const std::uint64_t box_limit = control.limits.max_boxes;
+        Job job{next_id++, first, {}, master.bisections_per_job, count,
+                std::max(0.0, control.limits.max_time_s - seconds_since(t0)), box_limit > boxes_done ? box_limit - boxes_done : 0};
+        mpi::packed_oarchive archive(comm);
+        archive << job;
+        comm.send(w, kJob, archive);
+        ++me.messages_sent;
+        me.bytes_sent += archive.size();
+        if (master.trace) {
+            JobRecord rec;
+            rec.id = job.id, rec.worker = w, rec.instance = first, rec.budget = job.budget, rec.searches = count;
+            rec.sent_s = seconds_since(t0), rec.job_bytes = archive.size();
+            in_flight_records.emplace(job.id, rec);
+        }
+        ++in_flight[w];
+        ++total_in_flight;
+    };
 
     for (;;) {
         const auto busy_from = Clock::now();
@@ -193,10 +238,14 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
         for (int w = 1; w <= workers && stopped_by == StopReason::None; ++w) {
             while (in_flight[w] < master.jobs_in_flight) {
                 begin_fresh(enough);
+                if (list.empty() && chunks && next_new < n) {
+                    send_chunk(w);
+                    continue;
+                }
                 if (list.empty()) break;
                 // A short list starves the workers: then send short jobs, whose residual boxes
-                // come back soon and refill it.
-                const bool short_list = list.size() < static_cast<std::size_t>(workers * master.jobs_in_flight);
+                // come back soon and refill it (chunks, while there are any, feed them instead).
+                const bool short_list = list.size() < slots && !(chunks && next_new < n);
                 const std::uint64_t budget = short_list ? std::max<std::uint64_t>(1, master.bisections_per_job / 10)
                                                         : master.bisections_per_job;
                 const Item item = list.back();
@@ -206,7 +255,7 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
                     hand_over();
                     continue;
                 }
-                const Job job{next_id++, item.instance, item.box, budget};
+                const Job job{next_id++, item.instance, item.box, budget, 0, 0.0, 0};
                 mpi::packed_oarchive archive(comm);
                 archive << job;
                 comm.send(w, kJob, archive);
@@ -238,13 +287,24 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
         --in_flight[st->source()];
         --total_in_flight;
         ++me.jobs;
-        Slot& of = slot(r.instance);
-        of.stats += r.stats;
-        boxes_done += r.stats.boxes;
-        of.found.add(r.solutions);
-        for (const auto& b : r.residual) list.push_back({r.instance, b});
-        of.open += static_cast<std::uint32_t>(r.residual.size());
-        --of.open;
+        std::size_t residual = 0, found = 0;
+        std::uint64_t boxes = 0, bisections = 0;
+        // The last system's boxes first, so the first one's are on top.
+        for (std::size_t i = r.parts.size(); i-- > 0;) {
+            Part& part = r.parts[i];
+            const std::uint32_t k = r.instance + static_cast<std::uint32_t>(i);
+            Slot& of = slot(k);
+            if (of.chunked) of.chunked = false, --chunked_out;
+            of.stats += part.stats;
+            boxes += part.stats.boxes, bisections += part.stats.bisections;
+            of.found.add(part.solutions);
+            for (const auto& b : part.residual) list.push_back({k, b});
+            of.open += static_cast<std::uint32_t>(part.residual.size());
+            --of.open;
+            of.report = std::move(part.report);
+            residual += part.residual.size(), found += part.solutions.size();
+        }
+        boxes_done += boxes;
         hand_over();  // its time (the caller's report of an instance) counts as the master's
         const double handled = seconds_since(handle_from);
         handling_s += handled;
@@ -253,8 +313,8 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
             JobRecord rec = in_flight_records.at(r.id);
             in_flight_records.erase(r.id);
             rec.received_s = seconds_since(t0) - handled;
-            rec.busy_s = r.busy_s, rec.boxes = r.stats.boxes, rec.bisections = r.stats.bisections;
-            rec.residual_boxes = r.residual.size(), rec.solutions = r.solutions.size(), rec.handle_s = handled;
+            rec.busy_s = r.busy_s, rec.boxes = boxes, rec.bisections = bisections;
+            rec.residual_boxes = residual, rec.solutions = found, rec.handle_s = handled;
             mpi::packed_oarchive size_of_result(comm);  // re-packed only when tracing
             size_of_result << r;
             rec.result_bytes = size_of_result.size();
@@ -264,14 +324,14 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
         if (control.on_progress && seconds_since(t0) >= next_report) {
             next_report = seconds_since(t0) + control.progress_interval_s;
             const std::size_t not_begun = fresh.size() + (n - next_new);
-            solve::Progress p{boxes_before + boxes_done, list.size() + not_begun, solutions_so_far(), seconds_since(t0)};
+            solve::Progress p{boxes_before + boxes_done, list.size() + not_begun + chunked_out, solutions_so_far(), seconds_since(t0)};
             p.busy_workers = 0;
             for (int w = 1; w <= workers; ++w) p.busy_workers += in_flight[w] > 0;
             double left = 0.0;  // the list and the jobs out, each instance's domain counting 1
             domains.clear();  // only those of boxes out now are kept
             for (const Item& i : list) left += solve::volume_share(domain_of(i.instance), i.box);
             for (const auto& [id, i] : in_flight_items) left += solve::volume_share(domain_of(i.instance), i.box);
-            p.volume_left = (left + static_cast<double>(not_begun)) / static_cast<double>(n);
+            p.volume_left = (left + static_cast<double>(not_begun + chunked_out)) / static_cast<double>(n);
             control.on_progress(p);
         }
         if (control.on_checkpoint && stopped_by == StopReason::None && seconds_since(t0) >= next_checkpoint) {

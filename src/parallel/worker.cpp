@@ -48,12 +48,24 @@ struct InstanceSearch {
 }  // namespace
 
 void run_worker(const mpi::communicator& comm, const solve::SystemSource& systems,
-                const solve::SearchOptions& options) {
+                const solve::SearchOptions& options, const Reporter& reporter) {
     std::deque<InstanceSearch> searches;  // front = used last
     RankStats me;
     me.rank = comm.rank();
     const double cpu_at_start = process_cpu_seconds();
     const BackoffWait waiter;
+    auto search_of = [&](std::uint32_t k) -> solve::Search& {
+        auto it = std::find_if(searches.begin(), searches.end(), [&](const InstanceSearch& s) { return s.instance == k; });
+        if (it == searches.end()) {
+            if (searches.size() >= kKeptSearches) searches.pop_back();
+            InstanceSearch made{k, systems.system(k), nullptr};
+            made.search = std::make_unique<solve::Search>(*made.system, options);
+            searches.push_front(std::move(made));
+        } else if (it != searches.begin()) {
+            std::rotate(searches.begin(), it, it + 1);
+        }
+        return *searches.front().search;
+    };
     for (;;) {
         const auto idle_from = Clock::now();
         const mpi::status st = waiter.wait(comm, 0);
@@ -69,22 +81,44 @@ void run_worker(const mpi::communicator& comm, const solve::SystemSource& system
         Job job;
         comm.recv(0, kJob, job);
         const auto busy_from = Clock::now();
-        auto it = std::find_if(searches.begin(), searches.end(),
-                               [&](const InstanceSearch& s) { return s.instance == job.instance; });
-        if (it == searches.end()) {
-            if (searches.size() >= kKeptSearches) searches.pop_back();
-            InstanceSearch made{job.instance, systems.system(job.instance), nullptr};
-            made.search = std::make_unique<solve::Search>(*made.system, options);
-            searches.push_front(std::move(made));
-        } else if (it != searches.begin()) {
-            std::rotate(searches.begin(), it, it + 1);
+        Result result{job.id, job.instance, {}, 0.0};
+        std::uint64_t boxes = 0;
+        if (job.searches == 0) {
+            solve::SearchResult r = run_job(comm, search_of(job.instance), job);
+            boxes += r.stats.boxes;
+            result.parts.push_back({std::move(r.residual), std::move(r.solutions), r.stats, {}});
+        } else {
+            const auto deadline = busy_from + std::chrono::duration<double>(job.seconds_left);
+            const std::size_t per = std::max<std::size_t>(1, reporter.searches_per_instance);
+            for (std::uint32_t i = 0; i < job.searches; ++i) {
+                const std::uint32_t k = job.instance + i;
+                if (comm.iprobe(0, kAbort)) {  // the rest of the chunk goes back whole
+                    result.parts.push_back({{systems.domain(k)}, {}, {}, {}});
+                    continue;
+                }
+                Job one{job.id, k, systems.domain(k), job.budget};
+                solve::SearchResult r = run_job(comm, search_of(k), one);
+                boxes += r.stats.boxes;
+                result.parts.push_back({std::move(r.residual), std::move(r.solutions), r.stats, {}});
+                if (!reporter.report || (k + 1) % per != 0 || i + 1 < per) continue;
+                std::vector<solve::DriveResult> instance(per);  // its searches
+                bool finished = true;
+                for (std::size_t j = 0; j < per; ++j) {
+                    const Part& p = result.parts[i + 1 - per + j];
+                    finished = finished && p.residual.empty();
+                    instance[j].solutions = p.solutions, instance[j].stats = p.stats;
+                }
+                if (!finished) continue;
+                const Reporter::Stop stop = [&](std::uint64_t lift_boxes) {
+                    return lift_boxes >= job.lift_boxes_left || Clock::now() >= deadline || comm.iprobe(0, kAbort);
+                };
+                result.parts.back().report = reporter.report(k / per, instance, stop);
+            }
         }
-        solve::SearchResult r = run_job(comm, *searches.front().search, job);
-        Result result{job.id, job.instance, std::move(r.residual), std::move(r.solutions), r.stats, 0.0};
         result.busy_s = std::chrono::duration<double>(Clock::now() - busy_from).count();
         me.busy_s += result.busy_s;
         ++me.jobs;
-        me.boxes += r.stats.boxes;
+        me.boxes += boxes;
         mpi::packed_oarchive archive(comm);
         archive << result;
         comm.send(0, kResult, archive);

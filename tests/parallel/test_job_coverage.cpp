@@ -247,16 +247,20 @@ TEST_CASE("Job, Result and RankStats survive binary and text archives unchanged"
     REQUIRE(r.residual.size() > 5);
     r.solutions.insert(r.solutions.end(), known.begin(), known.begin() + 2);
 
-    parallel::Job job{17, 4, around, 1000};
+    parallel::Job job{17, 4, around, 1000, 0, 0.0, 0};
     job.box[3] = {-0.0, 0.1};  // a signed zero must stay a signed zero
-    parallel::Result result{42, 4, r.residual, r.solutions, r.stats, 0.125};
+    const parallel::Job chunk{18, 8, {}, 1000, 12, std::numeric_limits<double>::infinity(), 123456789012ULL};
+    parallel::Result result{42, 4, {{r.residual, r.solutions, r.stats, {}}}, 0.125};
+    // A chunk's second system with a worker's report (any text, a comma and a newline in it).
+    result.parts.push_back({{}, {known.front()}, r.stats, "{\"files\": [\"0,1\\n\"]}\n"});
+    auto& first = result.parts.front();
     solve::Solution uncertain;
     uncertain.status = solve::SolutionStatus::Uncertain;
     uncertain.enclosure = uncertain.unique_region = known[1].enclosure;
     uncertain.point = {1.0 / 3.0, -2.5e-300, 1e300};
     uncertain.residual = 6.02214076e-23;
-    result.solutions.push_back(uncertain);
-    REQUIRE(result.solutions.size() >= 3);
+    first.solutions.push_back(uncertain);
+    REQUIRE(first.solutions.size() >= 3);
     parallel::RankStats stats{3, 11, 12345, 1.5, 0.25, 1.75, 12, 98765, 4321};
 
     SECTION("binary archives") {
@@ -269,15 +273,26 @@ TEST_CASE("Job, Result and RankStats survive binary and text archives unchanged"
         parallel::Job unbounded = job;  // a tension without a cap
         unbounded.box[11] = {0.0, std::numeric_limits<double>::infinity()};
         CHECK(same_box(round_trip<boost::archive::binary_oarchive, boost::archive::binary_iarchive>(unbounded).box, unbounded.box));
+        const auto c = round_trip<boost::archive::binary_oarchive, boost::archive::binary_iarchive>(chunk);
+        CHECK(c.searches == 12);
+        CHECK(c.box.size() == 0);
+        CHECK(c.seconds_left == std::numeric_limits<double>::infinity());
+        CHECK(c.lift_boxes_left == 123456789012ULL);
         const auto back = round_trip<boost::archive::binary_oarchive, boost::archive::binary_iarchive>(result);
         CHECK(back.id == 42);
         CHECK(back.instance == 4);
         CHECK(same_bits(back.busy_s, 0.125));
-        CHECK(same_stats(back.stats, result.stats));
-        REQUIRE(back.residual.size() == result.residual.size());
-        for (std::size_t k = 0; k < back.residual.size(); ++k) CHECK(same_box(back.residual[k], result.residual[k]));
-        REQUIRE(back.solutions.size() == result.solutions.size());
-        for (std::size_t k = 0; k < back.solutions.size(); ++k) CHECK(same_solution(back.solutions[k], result.solutions[k]));
+        REQUIRE(back.parts.size() == 2);
+        CHECK(back.parts[1].report == result.parts[1].report);
+        CHECK(back.parts[0].report.empty());
+        for (std::size_t p = 0; p < 2; ++p) {
+            const parallel::Part &got = back.parts[p], &sent = result.parts[p];
+            CHECK(same_stats(got.stats, sent.stats));
+            REQUIRE(got.residual.size() == sent.residual.size());
+            for (std::size_t k = 0; k < got.residual.size(); ++k) CHECK(same_box(got.residual[k], sent.residual[k]));
+            REQUIRE(got.solutions.size() == sent.solutions.size());
+            for (std::size_t k = 0; k < got.solutions.size(); ++k) CHECK(same_solution(got.solutions[k], sent.solutions[k]));
+        }
         const auto s = round_trip<boost::archive::binary_oarchive, boost::archive::binary_iarchive>(stats);
         CHECK(s.rank == 3);
         CHECK(s.jobs == 11);
@@ -296,17 +311,21 @@ TEST_CASE("Job, Result and RankStats survive binary and text archives unchanged"
         CHECK(same_box(j.box, job.box));
         const auto back = round_trip<boost::archive::text_oarchive, boost::archive::text_iarchive>(result);
         CHECK(back.id == 42);
-        CHECK(same_stats(back.stats, result.stats));
-        REQUIRE(back.residual.size() == result.residual.size());
-        for (std::size_t k = 0; k < back.residual.size(); ++k) CHECK(same_box(back.residual[k], result.residual[k]));
-        REQUIRE(back.solutions.size() == result.solutions.size());
-        for (std::size_t k = 0; k < back.solutions.size(); ++k) CHECK(same_solution(back.solutions[k], result.solutions[k]));
+        REQUIRE(back.parts.size() == 2);
+        CHECK(back.parts[1].report == result.parts[1].report);
+        const parallel::Part& got = back.parts[0];
+        CHECK(same_stats(got.stats, first.stats));
+        REQUIRE(got.residual.size() == first.residual.size());
+        for (std::size_t k = 0; k < got.residual.size(); ++k) CHECK(same_box(got.residual[k], first.residual[k]));
+        REQUIRE(got.solutions.size() == first.solutions.size());
+        for (std::size_t k = 0; k < got.solutions.size(); ++k) CHECK(same_solution(got.solutions[k], first.solutions[k]));
     }
     SECTION("an empty result (a job that found nothing and left nothing)") {
-        const parallel::Result none{5, 0, {}, {}, {}, 0.0};
+        const parallel::Result none{5, 0, {{}}, 0.0};
         const auto back = round_trip<boost::archive::binary_oarchive, boost::archive::binary_iarchive>(none);
         CHECK(back.id == 5);
-        CHECK(back.residual.empty());
-        CHECK(back.solutions.empty());
+        REQUIRE(back.parts.size() == 1);
+        CHECK(back.parts[0].residual.empty());
+        CHECK(back.parts[0].solutions.empty());
     }
 }

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "cdpr/io/config.hpp"
+#include "cdpr/io/instance_rows.hpp"
 #include "cdpr/io/output_dir.hpp"
 #include "cdpr/io/problem_cache.hpp"
 #include "cdpr/io/run_report.hpp"
@@ -65,7 +66,8 @@ public:
 
     // Searches written by earlier runs (DriveControl::handed_over, Checkpoint::first).
     std::size_t first() const { return static_cast<std::size_t>(state_.instances) * per_; }
-    // DriveControl::on_finished: search k, finished.
+    // DriveControl::on_finished: search k, finished; an instance's last search may bring its
+    // rows (DriveResult::report, instance_rows_text: made by an MPI worker).
     void add(std::size_t k, solve::DriveResult&& r);
     // For a checkpoint: the files flushed to disk, and what they hold (Checkpoint::output).
     std::string state();
@@ -90,11 +92,9 @@ private:
     };
     void open_files(bool fresh);
     void append(std::size_t file, const std::string& text);
-    // Reports and writes the instance of the `per_` searches `searches` (the last one's search
-    // index k); false when a lift stopped (nothing written). With `lift` false nothing is lifted:
-    // the rows of a stopped report.
-    bool write_instance(std::size_t instance, std::vector<solve::DriveResult>& searches, const model::LiftStop& lift,
-                        RunSummary& totals, std::uint64_t& written);
+    // Appends an instance's rows and adds its counts (and its searches' counters) to `totals`.
+    void append_rows(const InstanceRows& rows, const std::vector<solve::DriveResult>& searches, RunSummary& totals,
+                     std::uint64_t& written);
 
     const Config& config_;
     const ProblemCache& problems_;
@@ -105,8 +105,7 @@ private:
     std::vector<Appender> files_;
     std::vector<solve::DriveResult> held_;  // searches first() .. handed over, not written
     solve::StopReason stopped_ = solve::StopReason::None;
-    std::uint64_t lift_boxes_ = 0;   // of the searches lifted before
-    std::uint64_t search_peak_ = 0;  // of the search being lifted
+    std::uint64_t lift_boxes_ = 0;  // of the instances lifted before
     std::filesystem::path taken_over_;  // the killed run's folder, removed at the first checkpoint
 };
 

@@ -9,7 +9,8 @@ struct JobRecord {
     std::uint64_t id = 0;
     int worker = 0;
     std::uint32_t instance = 0;      // of a batch
-    std::uint64_t budget = 0;        // bisections asked for
+    std::uint64_t budget = 0;        // bisections asked for (a chunk: per system)
+    std::uint32_t searches = 0;      // 0: a box job; else a chunk of this many systems from `instance`
     double sent_s = 0.0;             // master's clock, from the start of the run
     double received_s = 0.0;         // when the master took the result
     double busy_s = 0.0;             // the worker's time on the job

@@ -10,6 +10,9 @@ struct MasterOptions {
     std::size_t boxes_per_worker = 2;         // the initial split feeds each worker this many boxes
     int jobs_in_flight = 2;                   // per worker: one running, one queued
     bool trace = false;                       // record every job (ParallelResult::trace)
+    // Set by the caller (not the config) when its workers report whole instances of this many
+    // systems (worker.hpp, Reporter): a batch's instances not begun then go out in chunks.
+    std::size_t report_searches = 0;
 };
 
 }  // namespace cdpr::parallel

@@ -5,8 +5,12 @@
 //
 //   tag        direction        payload   meaning
 //   kJob       master -> worker Job       search this box of system `instance` (of a batch; 0
-//                                         for a single problem) for at most `budget` bisections
-//   kResult    worker -> master Result    what is left of a job: residual boxes, solutions, stats
+//                                         for a single problem) for at most `budget` bisections;
+//                                         or a chunk: `searches` systems from `instance` on, each
+//                                         from its domain, the whole instances among them
+//                                         reported by the worker (Part::report)
+//   kResult    worker -> master Result    what is left of a job, per system: residual boxes,
+//                                         solutions, stats (and a chunk's reports)
 //   kStop      master -> worker (none)    no more work: leave the worker loop
 //   kStats     worker -> master RankStats the worker's totals, its last message
 //   kAbort     master -> worker (none)    the run is interrupted: cut the running job and any
@@ -19,8 +23,10 @@
 // worker, so no message is pending when the ranks finalize. A worker reads every kAbort before
 // the kStop that follows it (messages from one sender arrive in order).
 #include <cstdint>
+#include <string>
 #include <vector>
 
+#include <boost/serialization/string.hpp>
 #include <boost/serialization/vector.hpp>
 
 #include "cdpr/interval/box.hpp"
@@ -34,26 +40,41 @@ enum Tag : int { kJob = 1, kResult = 2, kStop = 3, kStats = 4, kAbort = 5 };
 struct Job {
     std::uint64_t id = 0;
     std::uint32_t instance = 0;
-    interval::Box box;
-    std::uint64_t budget = 0;  // bisections
+    interval::Box box;               // a box job's (empty in a chunk)
+    std::uint64_t budget = 0;        // bisections (a chunk: per system)
+    std::uint32_t searches = 0;      // 0: a box job; else a chunk of this many systems
+    // A chunk's reports stop (left to the master) past these: the run's time and boxes left.
+    double seconds_left = 0.0;
+    std::uint64_t lift_boxes_left = 0;
 
     template <class Archive>
     void serialize(Archive& ar, unsigned /*version*/) {
-        ar & id & instance & box & budget;
+        ar & id & instance & box & budget & searches & seconds_left & lift_boxes_left;
+    }
+};
+
+// What a job left of one system.
+struct Part {
+    std::vector<interval::Box> residual;
+    std::vector<solve::Solution> solutions;
+    solve::SearchStats stats;
+    std::string report;  // on an instance's last system, when the worker reported it (DriveResult::report)
+
+    template <class Archive>
+    void serialize(Archive& ar, unsigned /*version*/) {
+        ar & residual & solutions & stats & report;
     }
 };
 
 struct Result {
     std::uint64_t id = 0;
     std::uint32_t instance = 0;
-    std::vector<interval::Box> residual;
-    std::vector<solve::Solution> solutions;
-    solve::SearchStats stats;
-    double busy_s = 0.0;  // the worker's time in Search::run for this job
+    std::vector<Part> parts;  // systems instance, instance + 1, ... (a box job: one)
+    double busy_s = 0.0;      // the worker's time on the job (its reports included)
 
     template <class Archive>
     void serialize(Archive& ar, unsigned /*version*/) {
-        ar & id & instance & residual & solutions & stats & busy_s;
+        ar & id & instance & parts & busy_s;
     }
 };
 

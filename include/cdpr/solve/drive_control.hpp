@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "cdpr/solve/search_stats.hpp"
@@ -58,6 +59,9 @@ struct DriveResult {
     StopReason stopped_by = StopReason::None;
     double solve_s = 0.0;                // this run only
     bool fresh = false;                  // never begun (a stopped batch): its whole domain is pending
+    // The instance's report made where it was searched (an MPI worker; on an instance's last
+    // search), opaque to the drivers; empty: the receiver of on_finished reports it.
+    std::string report;
 
     bool complete() const { return stopped_by == StopReason::None; }
     std::size_t pending_count() const { return fresh ? 1 : pending.size(); }
