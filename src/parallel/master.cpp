@@ -200,8 +200,7 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
         next_new += count;
         chunked_out += count;
         const std::uint64_t box_limit = control.limits.max_boxes;
-        Job job{next_id++, first, {}, master.bisections_per_job, count,
-                std::max(0.0, control.limits.max_time_s - seconds_since(t0)), box_limit > boxes_done ? box_limit - boxes_done : 0};
+        const Job job{next_id++, first, {}, master.bisections_per_job, count, box_limit > boxes_done ? box_limit - boxes_done : 0};
         mpi::packed_oarchive archive(comm);
         archive << job;
         comm.send(w, kJob, archive);
@@ -219,19 +218,20 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
 
     for (;;) {
         const auto busy_from = Clock::now();
-        // Once stopped, send nothing more and collect what is out.
+        // Once stopped, send nothing more, cut the jobs out short (a chunk may hold many
+        // instances' work) and collect what they return.
         if (stopped_by == StopReason::None) {
             if (interrupted()) {
                 stopped_by = StopReason::Interrupted;
                 if (control.on_checkpoint) control.on_checkpoint(base, states());  // in case the drain is cut short
-                for (int w = 1; w <= workers; ++w) {
-                    comm.send(w, kAbort);
-                    ++me.messages_sent;
-                }
             } else if (seconds_since(t0) >= control.limits.max_time_s) {
                 stopped_by = StopReason::MaxTime;
             } else if (boxes_done >= control.limits.max_boxes) {
                 stopped_by = StopReason::MaxBoxes;
+            }
+            for (int w = 1; w <= workers && stopped_by != StopReason::None; ++w) {
+                comm.send(w, kAbort);
+                ++me.messages_sent;
             }
         }
         // Feed every worker up to its quota, taking boxes depth first.
@@ -255,7 +255,7 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
                     hand_over();
                     continue;
                 }
-                const Job job{next_id++, item.instance, item.box, budget, 0, 0.0, 0};
+                const Job job{next_id++, item.instance, item.box, budget, 0, 0};
                 mpi::packed_oarchive archive(comm);
                 archive << job;
                 comm.send(w, kJob, archive);
@@ -276,8 +276,10 @@ ParallelResult run_master(const mpi::communicator& comm, const solve::SystemSour
         if (total_in_flight == 0) break;  // list empty (or stopped) and nothing out
 
         const auto idle_from = Clock::now();
-        const bool watch = stopped_by == StopReason::None && control.interrupted;
-        const std::optional<mpi::status> st = waiter.wait(comm, mpi::any_source, [&] { return watch && interrupted(); });
+        // A signal or the time limit is acted on at once, not at the next result.
+        const bool watch = stopped_by == StopReason::None;
+        const std::optional<mpi::status> st = waiter.wait(
+            comm, mpi::any_source, [&] { return watch && (interrupted() || seconds_since(t0) >= control.limits.max_time_s); });
         me.idle_s += seconds_since(idle_from);
         if (!st) continue;  // interrupted while waiting: handled at the top
         const auto handle_from = Clock::now();

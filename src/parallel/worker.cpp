@@ -88,11 +88,11 @@ void run_worker(const mpi::communicator& comm, const solve::SystemSource& system
             boxes += r.stats.boxes;
             result.parts.push_back({std::move(r.residual), std::move(r.solutions), r.stats, {}});
         } else {
-            const auto deadline = busy_from + std::chrono::duration<double>(job.seconds_left);
             const std::size_t per = std::max<std::size_t>(1, reporter.searches_per_instance);
             for (std::uint32_t i = 0; i < job.searches; ++i) {
                 const std::uint32_t k = job.instance + i;
-                if (comm.iprobe(0, kAbort)) {  // the rest of the chunk goes back whole
+                // Stopped (the run's limits, a signal): the rest of the chunk goes back whole.
+                if (boxes >= job.boxes_left || comm.iprobe(0, kAbort)) {
                     result.parts.push_back({{systems.domain(k)}, {}, {}, {}});
                     continue;
                 }
@@ -110,7 +110,7 @@ void run_worker(const mpi::communicator& comm, const solve::SystemSource& system
                 }
                 if (!finished) continue;
                 const Reporter::Stop stop = [&](std::uint64_t lift_boxes) {
-                    return lift_boxes >= job.lift_boxes_left || Clock::now() >= deadline || comm.iprobe(0, kAbort);
+                    return lift_boxes >= job.boxes_left || comm.iprobe(0, kAbort);
                 };
                 result.parts.back().report = reporter.report(k / per, instance, stop);
             }

@@ -9,6 +9,9 @@ cables, a 4 x 4 grid: four searches per instance, families.csv too):
   killed run's temporary folder is taken over and removed;
 - a stopped run's rows changed before the resume: refused with one error line naming the file,
   exit status 2; put back, the resume goes on;
+- under mpirun -np 3 uninterrupted: every search sent in a chunk (whole instances, reported by
+  the workers), and with N = 300 some chunks leave boxes (those instances go on in box jobs and
+  are reported by the master): the serial files either way;
 - instances.csv has each instance once, in order, and solutions.csv no row twice.
 
 Usage: e2e_batch_stream.py CDPR_DGP MPIRUN_CDPR SOURCE_DIR
@@ -74,6 +77,18 @@ def main():
         run(serial, "--out", "full", "--quiet")
         full = files("full")
         boxes = int(open(os.path.join(cwd, "full", "summary.json")).read().split('"boxes": ')[1].split(",")[0])
+
+        # Under mpirun the instances go out in chunks, searched and reported by the workers; with
+        # small jobs some instances outgrow their chunk, go on in box jobs and are reported by
+        # the master. Either way: the serial files.
+        for n, what in (("10000", "every instance reported by a worker"), ("300", "some reported by the master")):
+            run(mpi, "--out", f"np3_N{n}", "--quiet", "--trace", "--bisections-per-job", n)
+            same_as_full(f"np3_N{n}", f"mpirun -np 3, N = {n} ({what})")
+            trace = list(csv.DictReader(open(os.path.join(cwd, f"np3_N{n}", "trace.csv"))))
+            chunked = sum(int(r["searches"]) for r in trace)
+            left = sum(int(r["residual_boxes"]) for r in trace if int(r["searches"]) > 0)
+            if chunked != 64 or (left == 0) != (n == "10000"):
+                failures.append(f"mpirun -np 3, N = {n}: {chunked} of 64 searches sent in chunks, {left} boxes left by them")
 
         for name, cmd, other in (("serial", serial, mpi), ("mpi", mpi, serial)):
             cut = f"cut_{name}"

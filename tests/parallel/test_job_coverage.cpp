@@ -247,9 +247,9 @@ TEST_CASE("Job, Result and RankStats survive binary and text archives unchanged"
     REQUIRE(r.residual.size() > 5);
     r.solutions.insert(r.solutions.end(), known.begin(), known.begin() + 2);
 
-    parallel::Job job{17, 4, around, 1000, 0, 0.0, 0};
+    parallel::Job job{17, 4, around, 1000, 0, 0};
     job.box[3] = {-0.0, 0.1};  // a signed zero must stay a signed zero
-    const parallel::Job chunk{18, 8, {}, 1000, 12, std::numeric_limits<double>::infinity(), 123456789012ULL};
+    const parallel::Job chunk{18, 8, {}, 1000, 12, 123456789012ULL};
     parallel::Result result{42, 4, {{r.residual, r.solutions, r.stats, {}}}, 0.125};
     // A chunk's second system with a worker's report (any text, a comma and a newline in it).
     result.parts.push_back({{}, {known.front()}, r.stats, "{\"files\": [\"0,1\\n\"]}\n"});
@@ -276,8 +276,7 @@ TEST_CASE("Job, Result and RankStats survive binary and text archives unchanged"
         const auto c = round_trip<boost::archive::binary_oarchive, boost::archive::binary_iarchive>(chunk);
         CHECK(c.searches == 12);
         CHECK(c.box.size() == 0);
-        CHECK(c.seconds_left == std::numeric_limits<double>::infinity());
-        CHECK(c.lift_boxes_left == 123456789012ULL);
+        CHECK(c.boxes_left == 123456789012ULL);
         const auto back = round_trip<boost::archive::binary_oarchive, boost::archive::binary_iarchive>(result);
         CHECK(back.id == 42);
         CHECK(back.instance == 4);

@@ -13,9 +13,10 @@
 //                                         solutions, stats (and a chunk's reports)
 //   kStop      master -> worker (none)    no more work: leave the worker loop
 //   kStats     worker -> master RankStats the worker's totals, its last message
-//   kAbort     master -> worker (none)    the run is interrupted: cut the running job and any
-//                                         queued one short (a job's residual boxes are exact,
-//                                         so stopping early loses nothing)
+//   kAbort     master -> worker (none)    the run is stopped (a signal or a limit): cut the
+//                                         running job and any queued one short (a job's
+//                                         residual boxes are exact, so stopping early loses
+//                                         nothing; a chunk's systems not begun go back whole)
 //
 // The master keeps up to two jobs in flight per worker (one running, one queued) so a worker
 // never waits a round trip for its next box. Every job is answered by exactly one result; the
@@ -43,13 +44,13 @@ struct Job {
     interval::Box box;               // a box job's (empty in a chunk)
     std::uint64_t budget = 0;        // bisections (a chunk: per system)
     std::uint32_t searches = 0;      // 0: a box job; else a chunk of this many systems
-    // A chunk's reports stop (left to the master) past these: the run's time and boxes left.
-    double seconds_left = 0.0;
-    std::uint64_t lift_boxes_left = 0;
+    // The run's boxes left when a chunk is sent: past them the worker begins no more of its
+    // systems (they go back whole) and stops its reports (left to the master).
+    std::uint64_t boxes_left = 0;
 
     template <class Archive>
     void serialize(Archive& ar, unsigned /*version*/) {
-        ar & id & instance & box & budget & searches & seconds_left & lift_boxes_left;
+        ar & id & instance & box & budget & searches & boxes_left;
     }
 };
 
