@@ -208,6 +208,9 @@ void BatchStream::add(std::size_t k, solve::DriveResult&& r) {
     lift_boxes_ += rows->lift_boxes;
     append_rows(*rows, held_, state_.totals, state_.instances);
     held_.clear();
+    // A worker's lift is checked against the run's limits here, once made: the instances after
+    // it are then held, as after a lift stopped here.
+    if (stop_ && stopped_ == solve::StopReason::None) stopped_ = stop_(lift_boxes_);
 }
 
 void BatchStream::checkpointed() {

@@ -106,7 +106,11 @@ void run_worker(const mpi::communicator& comm, const solve::SystemSource& system
                 for (std::size_t j = 0; j < per; ++j) {
                     const Part& p = result.parts[i + 1 - per + j];
                     finished = finished && p.residual.empty();
-                    instance[j].solutions = p.solutions, instance[j].stats = p.stats;
+                    // As the master will hold them (SolutionSet::add of a sorted set is not
+                    // always that set: a widened unique region may cover an uncertain box).
+                    solve::SolutionSet held;
+                    held.add(p.solutions);
+                    instance[j].solutions = held.sorted(), instance[j].stats = p.stats;
                 }
                 if (!finished) continue;
                 const Reporter::Stop stop = [&](std::uint64_t lift_boxes) {
