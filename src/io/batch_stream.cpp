@@ -36,6 +36,28 @@ solve::SearchStats stats_from(const json& j) {
     return s;
 }
 
+json instance_summary_json(const InstanceSummary& i) {
+    return {{"lengths", i.lengths},         {"status", i.status},   {"certified", i.certified},
+            {"uncertain", i.uncertain},     {"boundary", i.boundary}, {"verified", i.verified},
+            {"boxes", i.boxes},             {"pending_boxes", i.pending_boxes}, {"by_taut", i.by_taut},
+            {"family_arcs", i.family_arcs}};
+}
+
+InstanceSummary instance_summary_from(const json& j) {
+    InstanceSummary i;
+    j.at("lengths").get_to(i.lengths);
+    j.at("status").get_to(i.status);
+    j.at("certified").get_to(i.certified);
+    j.at("uncertain").get_to(i.uncertain);
+    j.at("boundary").get_to(i.boundary);
+    j.at("verified").get_to(i.verified);
+    j.at("boxes").get_to(i.boxes);
+    j.at("pending_boxes").get_to(i.pending_boxes);
+    j.at("by_taut").get_to(i.by_taut);
+    j.at("family_arcs").get_to(i.family_arcs);
+    return i;
+}
+
 [[noreturn]] void refuse(const fs::path& file, const std::string& why) {
     throw ConfigError("--resume: " + file.string() + " " + why +
                       ": the rows the checkpoint's run wrote are not there as it left them; restore the folder or start "

@@ -10,8 +10,6 @@
 
 namespace cdpr::io {
 
-using nlohmann::json;
-
 std::vector<std::string> instance_row_files(const Config& config) {
     std::vector<std::string> f = {"solutions.csv", "instances.csv"};
     if (config.slack_cables) f.push_back("families.csv");
@@ -52,28 +50,6 @@ std::optional<InstanceRows> make_instance_rows(const Config& config, const Probl
     }
     out.summary = std::move(report.summary);
     return out;
-}
-
-json instance_summary_json(const InstanceSummary& i) {
-    return {{"lengths", i.lengths},         {"status", i.status},   {"certified", i.certified},
-            {"uncertain", i.uncertain},     {"boundary", i.boundary}, {"verified", i.verified},
-            {"boxes", i.boxes},             {"pending_boxes", i.pending_boxes}, {"by_taut", i.by_taut},
-            {"family_arcs", i.family_arcs}};
-}
-
-InstanceSummary instance_summary_from(const json& j) {
-    InstanceSummary i;
-    j.at("lengths").get_to(i.lengths);
-    j.at("status").get_to(i.status);
-    j.at("certified").get_to(i.certified);
-    j.at("uncertain").get_to(i.uncertain);
-    j.at("boundary").get_to(i.boundary);
-    j.at("verified").get_to(i.verified);
-    j.at("boxes").get_to(i.boxes);
-    j.at("pending_boxes").get_to(i.pending_boxes);
-    j.at("by_taut").get_to(i.by_taut);
-    j.at("family_arcs").get_to(i.family_arcs);
-    return i;
 }
 
 // The text form: a line of numbers (hex floats for the lengths: exact), then the files' rows,

@@ -8,8 +8,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "cdpr/io/config.hpp"
 #include "cdpr/io/problem_cache.hpp"
 #include "cdpr/io/summary_json.hpp"
@@ -37,10 +35,5 @@ std::optional<InstanceRows> make_instance_rows(const Config& config, const Probl
 std::string instance_rows_text(const InstanceRows& rows);
 // Exactly what instance_rows_text was given; throws ConfigError when `text` is not what it wrote.
 InstanceRows instance_rows_from_text(const std::string& text);
-
-// An instance's summary as JSON (shared with the stream's checkpoint record); the reading
-// throws nlohmann::json::exception on a malformed one.
-nlohmann::json instance_summary_json(const InstanceSummary& i);
-InstanceSummary instance_summary_from(const nlohmann::json& j);
 
 }  // namespace cdpr::io
