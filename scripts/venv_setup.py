@@ -5,8 +5,12 @@ creates a virtual environment ($CDPR_VENV, else cdpr_paths.VENV: .venv/ at the r
 with python3 -m venv, installs scripts/requirements.txt into it with pip (once: a marker file
 remembers which requirements were installed, so a changed requirements.txt is installed again),
 and runs the calling script again with the venv's Python and the same arguments. When that
-cannot be done it prints the reason and exits with EXIT_NO_ENVIRONMENT (3).
+cannot be done it prints the reason and exits with EXIT_NO_ENVIRONMENT (3). Scripts started
+together on a fresh clone (two sweeps, or the test suite run in parallel) set it up once: the
+setup holds an exclusive lock on a file beside the venv (.venv.lock), and a script that waited
+for it finds the venv made.
 """
+import fcntl
 import importlib.util
 import os
 import subprocess
@@ -33,6 +37,18 @@ def ensure(prog, modules, argv):
         _fail(prog, f"{', '.join(modules)} missing from {venv} although it was set up; remove that folder and retry")
     with open(REQUIREMENTS, encoding="utf-8") as f:
         wanted = f.read()
+    try:
+        os.makedirs(os.path.dirname(venv), exist_ok=True)
+        lock = open(venv + ".lock", "w", encoding="utf-8")
+        fcntl.flock(lock, fcntl.LOCK_EX)  # released when this process exits or execs
+    except OSError as e:
+        _fail(prog, f"cannot lock {venv}.lock: {e}")
+    _set_up(prog, venv, python, wanted)
+    script = os.path.abspath(sys.argv[0])
+    os.execv(python, [python, script] + list(argv))
+
+
+def _set_up(prog, venv, python, wanted):
     marker = os.path.join(venv, ".cdpr-requirements")
     installed = None
     if os.path.exists(marker):
@@ -52,5 +68,3 @@ def ensure(prog, modules, argv):
                 _fail(prog, f"{' '.join(step)} failed (exit {r.returncode}): " + " | ".join(tail))
         with open(marker, "w", encoding="utf-8") as f:
             f.write(wanted)
-    script = os.path.abspath(sys.argv[0])
-    os.execv(python, [python, script] + list(argv))

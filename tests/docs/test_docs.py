@@ -25,9 +25,10 @@ Usage: test_docs.py SOURCE_DIR BUILD_DIR [--list]
     absolute path (/opt/openmpi) names another machine's files and is always a placeholder.
 
     Changed, as listed in SHRINK below: long benchmarks run with smaller sizes (fewer robots,
-    repetitions or runs per measurement, a shorter --max-time), and the test suite's own
+    repetitions or runs per measurement, a shorter --max-time), the test suite's own
     commands (scripts/test, ctest) run one quick test rather than the whole suite, which holds
-    this test. A SHRINK entry whose command is no longer in the documents fails the test before
+    this test, and the user guide's `pip install '.[plot]'` puts the module of BUILD_DIR/python
+    on the venv's path instead of compiling it again (the pip install test compiles it). A SHRINK entry whose command is no longer in the documents fails the test before
     anything runs (the changed command would otherwise run at full size).
     `cmake -S . -B build` and `cmake --build build` run with the real SOURCE_DIR and BUILD_DIR,
     so they reconfigure and build BUILD_DIR in place (given the scratch copy's symlink, CMake
@@ -38,7 +39,7 @@ Usage: test_docs.py SOURCE_DIR BUILD_DIR [--list]
     OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM)=1 so that a bare `mpirun` runs as for any other user
     (scripts/mpirun-cdpr adds --allow-run-as-root itself).
 
-About 2-3 minutes on 2 cores (more the first time, when the scripts set up .venv). Exit status: 0 all passed, 1 a failure, 77 skipped (the scripts'
+About 3 minutes on 2 cores (more the first time, when the scripts set up .venv). Exit status: 0 all passed, 1 a failure, 77 skipped (the scripts'
 Python environment cannot be set up). --list prints each command and what is done with it.
 """
 import glob
@@ -77,6 +78,10 @@ SHRINK = {
         ("python3 tests/bench/bench_python.py build/cdpr-dgp build/python --reps 1", "1 run each, not 9"),
     "python3 tests/bench/bench_python.py build/cdpr-dgp build/python configs/example2.yaml":
         ("python3 tests/bench/bench_python.py build/cdpr-dgp build/python configs/example2.yaml --reps 1", "1 run each, not 9"),
+    ".venv-cdpr/bin/pip install --quiet .[plot]":
+        (".venv-cdpr/bin/pip install --quiet --disable-pip-version-check numpy matplotlib && "
+         "echo \"$PWD/build/python\" > \"$(.venv-cdpr/bin/python -c 'import sysconfig; print(sysconfig.get_paths()[\"purelib\"])')/cdpr-build.pth\"",
+         "the module of build/python, not compiled a second time: the pip install test compiles it"),
     "build/tests/bench/bench_solve": ("build/tests/bench/bench_solve --repeat 1", "1 run, not 5"),
     "build/tests/bench/bench_solve configs/example1_batch.yaml":
         ("build/tests/bench/bench_solve --repeat 1 configs/example1_batch.yaml", "1 run, not 5"),
@@ -186,15 +191,14 @@ def plan(source):
             bare = without_comment(command)
             seen.add(bare)
             missing = missing_file(command, source)
+            run, why = SHRINK.get(bare, (command, None))
+            what = f"shrunk ({why}): {run}" if why else "run"
             if missing and os.path.isabs(missing):
                 steps.append((doc, line, command, f"placeholder ({missing} is not in the repository)", None))
             elif missing:  # perhaps made by an earlier command: checked again when its turn comes
-                steps.append((doc, line, command, f"run if an earlier command makes {missing}", command))
-            elif bare in SHRINK:
-                run, why = SHRINK[bare]
-                steps.append((doc, line, command, f"shrunk ({why}): {run}", run))
+                steps.append((doc, line, command, f"{what}, if an earlier command makes {missing}", run))
             else:
-                steps.append((doc, line, command, "run", command))
+                steps.append((doc, line, command, what, run))
     for command in SHRINK:
         if command not in seen:
             failures.append(f"SHRINK names a command no document has any more: {command}")

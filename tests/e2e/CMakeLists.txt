@@ -1,4 +1,5 @@
 # End-to-end tests: plain CTest tests that run the cdpr-dgp binary (Python 3, standard library).
+# COST (on the longest tests) makes them start first when ctest runs tests in parallel (scripts/test).
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
   message(WARNING "python3 not found: the end-to-end tests are not registered")
@@ -61,7 +62,7 @@ set_tests_properties("e2e: epsilon 1e-15 ends" PROPERTIES TIMEOUT 600)
 # 20 robots of the population benchmark: known equilibria found, independent check, R1 = R2 = R3.
 add_test(NAME "e2e: robot population subset" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_population.py
          $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR})
-set_tests_properties("e2e: robot population subset" PROPERTIES TIMEOUT 1200)
+set_tests_properties("e2e: robot population subset" PROPERTIES TIMEOUT 1200 COST 40)
 # scripts/mpirun-cdpr's command lines for Open MPI, MPICH and srun in SLURM, with stub launchers.
 add_test(NAME "e2e: launcher command lines (Open MPI, MPICH, SLURM)" COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_launcher.py
          $<TARGET_FILE:cdpr-dgp> ${PROJECT_SOURCE_DIR}/scripts/mpirun-cdpr ${PROJECT_SOURCE_DIR}/configs/example1.yaml)
@@ -114,7 +115,7 @@ else()
   set_tests_properties("e2e mpi: a streamed batch stopped, killed, tampered with and resumed" PROPERTIES TIMEOUT 900)
   add_test(NAME "e2e mpi: a batch of 2,000 instances: each as alone, serial = mpirun -np 3 = killed and resumed"
            COMMAND ${Python3_EXECUTABLE} ${_e2e}/e2e_batch_2000.py $<TARGET_FILE:cdpr-dgp> ${_launcher} ${PROJECT_SOURCE_DIR})
-  set_tests_properties("e2e mpi: a batch of 2,000 instances: each as alone, serial = mpirun -np 3 = killed and resumed" PROPERTIES TIMEOUT 1500)
+  set_tests_properties("e2e mpi: a batch of 2,000 instances: each as alone, serial = mpirun -np 3 = killed and resumed" PROPERTIES TIMEOUT 1500 COST 200)
   # A path: branches.csv consistent with solutions.csv and summary.json; list = CSV = mpirun -np 3;
   # scripts/plot_path.
   add_test(NAME "e2e mpi: path batch, proved branches and their picture"
