@@ -155,6 +155,7 @@ void Tape::prepare(Workspace& w) const {
     w.adj.assign(num_nodes(), Interval(0.0));
     w.pv.assign(num_nodes(), 0.0);
     w.padj.assign(num_nodes(), 0.0);
+    w.narrowed.assign(num_nodes(), 0);
 }
 
 std::vector<int> Tape::variables_of(int e) const {
@@ -300,33 +301,59 @@ double Tape::eval(int e, const double* x, Workspace& w) const {
     return w.pv[roots_[e]];
 }
 
+// The backward pass projects only from nodes that some projection (or the root's = 0) narrowed.
+// A node still holding its forward value z = op(x, y) cannot narrow its children: every point of
+// x × y (or of narrower children, narrowed by another parent) maps into z, so it satisfies the
+// relation, and a projection never removes such a point; intersected with a superset, a child
+// keeps its exact bounds. The one exception is sqrt, whose projection also drops x < 0 (no point
+// there maps into z), so it always runs. The results are those of projecting at every node
+// (tests/expr/test_tape.cpp checks it against such a pass).
 bool Tape::revise(int e, Box& box, Workspace& w) const {
     Interval* v = w.v.data();
+    char* narrowed = w.narrowed.data();
     const Forward status = forward(e, box, v);
     if (status == Forward::Undefined) return false;
     if (status == Forward::Unbounded) return true;  // no information: keep the box
     const int r = roots_[e];
+    const Interval root = v[r];
     v[r] = interval::intersect(v[r], Interval(0.0));
     if (v[r].is_empty()) return false;
-    for (int k = cone_begin_[e + 1] - 1; k >= cone_begin_[e]; --k) {
+    narrowed[r] = v[r].lo() != root.lo() || v[r].hi() != root.hi();
+    auto mark = [&](int c, const Interval& before) {
+        if (v[c].lo() != before.lo() || v[c].hi() != before.hi()) narrowed[c] = 1;
+    };
+    const int first = cone_begin_[e];
+    for (int k = cone_begin_[e + 1] - 1; k >= first; --k) {
         const int i = cone_[k];
+        const Op op = op_[i];
+        if (!narrowed[i] && op != Op::Sqrt) continue;
+        narrowed[i] = 0;
+        const int a = a_[i], b = b_[i];
+        const Interval va = op == Op::Var || op == Op::Const ? Interval(0.0) : v[a];
+        const Interval vb = b >= 0 ? v[b] : Interval(0.0);
         bool ok = true;
-        switch (op_[i]) {
+        switch (op) {
             case Op::Var:
-                box[a_[i]] = v[i];
+                box[a] = v[i];
                 break;
             case Op::Const: break;
-            case Op::Add: ok = interval::project_add(v[i], v[a_[i]], v[b_[i]]); break;
-            case Op::Sub: ok = interval::project_sub(v[i], v[a_[i]], v[b_[i]]); break;
-            case Op::Mul: ok = interval::project_mul(v[i], v[a_[i]], v[b_[i]]); break;
-            case Op::Div: ok = interval::project_div(v[i], v[a_[i]], v[b_[i]]); break;
-            case Op::Sqr: ok = interval::project_sqr(v[i], v[a_[i]]); break;
-            case Op::Sqrt: ok = interval::project_sqrt(v[i], v[a_[i]]); break;
-            case Op::Neg: ok = interval::project_neg(v[i], v[a_[i]]); break;
-            case Op::AddC: ok = interval::project_shift(v[i], v[a_[i]], scalar_[i]); break;
-            case Op::MulC: ok = interval::project_scale(v[i], v[a_[i]], scalar_[i]); break;
+            case Op::Add: ok = interval::project_add(v[i], v[a], v[b]); break;
+            case Op::Sub: ok = interval::project_sub(v[i], v[a], v[b]); break;
+            case Op::Mul: ok = interval::project_mul(v[i], v[a], v[b]); break;
+            case Op::Div: ok = interval::project_div(v[i], v[a], v[b]); break;
+            case Op::Sqr: ok = interval::project_sqr(v[i], v[a]); break;
+            case Op::Sqrt: ok = interval::project_sqrt(v[i], v[a]); break;
+            case Op::Neg: ok = interval::project_neg(v[i], v[a]); break;
+            case Op::AddC: ok = interval::project_shift(v[i], v[a], scalar_[i]); break;
+            case Op::MulC: ok = interval::project_scale(v[i], v[a], scalar_[i]); break;
         }
-        if (!ok) return false;
+        if (!ok) {
+            for (--k; k >= first; --k) narrowed[cone_[k]] = 0;  // leave the flags clear for the next call
+            return false;
+        }
+        if (op == Op::Var || op == Op::Const) continue;
+        mark(a, va);
+        if (b >= 0) mark(b, vb);
     }
     return true;
 }

@@ -1,11 +1,12 @@
 // The expression tape: sharing and folding, point/interval evaluation, Jacobians against finite
-// differences, and HC4-revise on systems with known answers.
+// differences, HC4-revise on systems with known answers and against projecting at every node.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <random>
 
 #include "cdpr/expr/tape.hpp"
+#include "cdpr/interval/projections.hpp"
 #include "mixed_system.hpp"
 
 using namespace cdpr::expr;
@@ -130,4 +131,128 @@ TEST_CASE("HC4-revise keeps every solution of a circle-line system", "[expr][hc4
             }
         }
     }
+}
+
+namespace {
+// HC4-revise as written in the textbooks, on the graph itself: one forward pass over the root's
+// cone, then a projection at every node of it (the tape projects only from narrowed nodes).
+bool revise_everywhere(const Graph& g, int root, Box& box) {
+    std::vector<char> cone(g.size(), 0);
+    cone[root] = 1;
+    for (int id = root; id >= 0; --id)
+        if (cone[id]) {
+            if (g.node(id).a >= 0 && g.node(id).op != Op::Var) cone[g.node(id).a] = 1;
+            if (g.node(id).b >= 0) cone[g.node(id).b] = 1;
+        }
+    std::vector<Interval> v(g.size());
+    for (int id = 0; id <= root; ++id) {
+        if (!cone[id]) continue;
+        const Node& n = g.node(id);
+        const Interval a = n.op == Op::Var || n.op == Op::Const ? Interval(0.0) : v[n.a];
+        const Interval b = n.b >= 0 ? v[n.b] : Interval(0.0);
+        switch (n.op) {
+            case Op::Var: v[id] = box[n.var]; break;
+            case Op::Const: v[id] = n.value; break;
+            case Op::Add: v[id] = a + b; break;
+            case Op::Sub: v[id] = a - b; break;
+            case Op::Mul: v[id] = a * b; break;
+            case Op::Div:
+                if (b.contains_zero()) return true;  // no information, as the tape
+                v[id] = a / b;
+                break;
+            case Op::Sqr: v[id] = cdpr::interval::sqr(a); break;
+            case Op::Sqrt:
+                if (a.hi() < 0.0) return false;
+                v[id] = cdpr::interval::sqrt(a);
+                break;
+            case Op::Neg: v[id] = -a; break;
+            default: FAIL("the graph has no AddC or MulC nodes"); break;
+        }
+    }
+    v[root] = cdpr::interval::intersect(v[root], Interval(0.0));
+    if (v[root].is_empty()) return false;
+    for (int id = root; id >= 0; --id) {
+        if (!cone[id]) continue;
+        const Node& n = g.node(id);
+        bool ok = true;
+        switch (n.op) {
+            case Op::Var: box[n.var] = v[id]; break;
+            case Op::Const: break;
+            case Op::Add: ok = cdpr::interval::project_add(v[id], v[n.a], v[n.b]); break;
+            case Op::Sub: ok = cdpr::interval::project_sub(v[id], v[n.a], v[n.b]); break;
+            case Op::Mul: ok = cdpr::interval::project_mul(v[id], v[n.a], v[n.b]); break;
+            case Op::Div: ok = cdpr::interval::project_div(v[id], v[n.a], v[n.b]); break;
+            case Op::Sqr: ok = cdpr::interval::project_sqr(v[id], v[n.a]); break;
+            case Op::Sqrt: ok = cdpr::interval::project_sqrt(v[id], v[n.a]); break;
+            case Op::Neg: ok = cdpr::interval::project_neg(v[id], v[n.a]); break;
+            default: break;
+        }
+        if (!ok) return false;
+    }
+    return true;
+}
+}  // namespace
+
+TEST_CASE("HC4-revise narrows exactly as projecting at every node would", "[expr][hc4]") {
+    Graph g;
+    Expr x[4];
+    for (int i = 0; i < 4; ++i) x[i] = variable(g, i);
+    // Constants that are not doubles stay Const nodes (no AddC, MulC), so both passes use the
+    // same projections and must agree bit for bit. sqrt(x0) + x1 - x2: the sqrt of a box that
+    // reaches below 0, whose projection narrows x0 to >= 0 even when the sqrt keeps its value.
+    auto c = [&](double v) { return constant(g, Interval(v, std::nextafter(v, 10.0))); };
+    const std::vector<Expr> eqs = {
+        sqr(x[0] - c(1.5)) + sqr(x[1]) * x[2] - c(2.0),
+        x[0] * x[1] * x[2] * x[3] - sqrt(sqr(x[3]) + c(1.0)),
+        (x[0] + c(2.0) * x[3]) / (sqr(x[1]) + c(1.0)) - x[2],
+        -(x[3] * x[3]) + x[0] - x[1] / c(3.0),
+        sqrt(x[0]) + x[1] - x[2],
+    };
+    Tape t(g, eqs, 4);
+    Workspace w;
+    t.prepare(w);  // one workspace for every call, failures included
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    int narrowed = 0, failed = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+        Box b(4);
+        for (int i = 0; i < 4; ++i) {
+            const double p = u(rng), q = u(rng);
+            b[i] = {std::min(p, q), std::max(p, q)};
+        }
+        for (int e = 0; e < static_cast<int>(eqs.size()); ++e) {
+            Box mine = b, reference = b;
+            const bool ok = t.revise(e, mine, w);
+            REQUIRE(ok == revise_everywhere(g, eqs[e].id(), reference));
+            if (!ok) {
+                ++failed;
+                break;
+            }
+            for (int i = 0; i < 4; ++i) {
+                REQUIRE(mine[i].lo() == reference[i].lo());
+                REQUIRE(mine[i].hi() == reference[i].hi());
+                narrowed += mine[i].width() < b[i].width();
+            }
+            b = mine;
+        }
+    }
+    CHECK(narrowed > 1000);  // the boxes do narrow, and some revisions fail
+    CHECK(failed > 100);
+}
+
+TEST_CASE("HC4-revise narrows under a sqrt that keeps its value", "[expr][hc4]") {
+    Graph g;
+    const Expr x = variable(g, 0), y = variable(g, 1);
+    // sqrt(x) + y = 0 on x in [-1, 4], y in [-10, 10]: y narrows to [-2, 0], sqrt(x) stays [0, 2],
+    // and x loses its negative part all the same.
+    Tape t(g, {sqrt(x) + y}, 2);
+    Workspace w;
+    t.prepare(w);
+    Box b(2);
+    b[0] = {-1.0, 4.0};
+    b[1] = {-10.0, 10.0};
+    REQUIRE(t.revise(0, b, w));
+    CHECK(b[0].lo() == 0.0);
+    CHECK(b[1].hi() < 1e-300);  // 0, widened outward
+    CHECK(b[1].lo() <= -2.0);
 }

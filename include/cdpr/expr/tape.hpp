@@ -18,6 +18,7 @@ namespace cdpr::expr {
 struct Workspace {
     std::vector<interval::Interval> v, adj;
     std::vector<double> pv, padj;
+    std::vector<char> narrowed;  // revise(): nodes narrowed in its backward pass, 0 between calls
 };
 
 class Tape {
