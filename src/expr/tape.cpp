@@ -7,6 +7,7 @@
 #include "cdpr/expr/derivative.hpp"
 #include "cdpr/expr/slope.hpp"
 #include "cdpr/interval/projections.hpp"
+#include "cdpr/interval/simd_clones.hpp"
 
 namespace cdpr::expr {
 
@@ -238,7 +239,7 @@ struct BoxAndCentre {
 // equation gives no information on this box); Undefined: sqrt of negative numbers only (the
 // equation cannot hold on this box).
 template <class T, class Input>
-Tape::Forward Tape::forward(const int* first, const int* last, const Input& x, T* v) const {
+CDPR_SIMD_CLONES Tape::Forward Tape::forward(const int* first, const int* last, const Input& x, T* v) const {
     for (const int* p = first; p != last; ++p) {
         const int i = *p;
         switch (op_[i]) {
@@ -308,7 +309,7 @@ double Tape::eval(int e, const double* x, Workspace& w) const {
 // keeps its exact bounds. The one exception is sqrt, whose projection also drops x < 0 (no point
 // there maps into z), so it always runs. The results are those of projecting at every node
 // (tests/expr/test_tape.cpp checks it against such a pass).
-bool Tape::revise(int e, Box& box, Workspace& w) const {
+CDPR_SIMD_CLONES bool Tape::revise(int e, Box& box, Workspace& w) const {
     Interval* v = w.v.data();
     char* narrowed = w.narrowed.data();
     const Forward status = forward(e, box, v);

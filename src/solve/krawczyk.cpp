@@ -1,6 +1,7 @@
 #include "cdpr/solve/krawczyk.hpp"
 
 #include "cdpr/interval/extended_division.hpp"
+#include "cdpr/interval/simd_clones.hpp"
 #include "cdpr/solve/quadratic_terms.hpp"
 
 #include <algorithm>
@@ -20,7 +21,7 @@ namespace {
 // Gauss-Jordan inversion with partial pivoting, in place of a, into inv. False when a pivot is
 // below 1e-13 of the largest entry (numerically singular: the preconditioner would be useless).
 // Plain loops: for n <= 16 several times cheaper than Eigen's LU + inverse + rcond estimate.
-bool invert(double (&a)[kMaxDim][kMaxDim], double (&inv)[kMaxDim][kMaxDim], int n) {
+CDPR_SIMD_CLONES bool invert(double (&a)[kMaxDim][kMaxDim], double (&inv)[kMaxDim][kMaxDim], int n) {
     double scale = 0.0;
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
@@ -99,7 +100,7 @@ bool Krawczyk::excluded_first_order() const {
 // 0 must lie in f_e(m) + J_e(m) d + sum c_ejl d_j d_l with d_j in [-r_j, r_j] and d_j^2 in
 // [0, r_j^2] (quadratic_terms.hpp): the squares are one-sided, which the length and distance
 // equations, sums of squares, make the most of.
-bool Krawczyk::excluded_second_order() const {
+CDPR_SIMD_CLONES bool Krawczyk::excluded_second_order() const {
     const int n = n_;
     double above[kMaxDim], below[kMaxDim];  // the terms' bounds, upward and downward (>= 0)
     for (int e = 0; e < n; ++e) {
@@ -136,7 +137,7 @@ bool Krawczyk::excluded_second_order() const {
 // g_n, the rounding of the bound's own few operations (all on non-negative numbers, so a relative
 // factor (1 + g) covers them), and 2^-52 |mid| the rounding of mid = RN(I - P). The bound B on
 // |C| |Jm| is itself computed in floating point, hence its factor (1 + g).
-void Krawczyk::first_order(const double (&C)[kMaxDim][kMaxDim], bool point) {
+CDPR_SIMD_CLONES void Krawczyk::first_order(const double (&C)[kMaxDim][kMaxDim], bool point) {
     const int n = n_;
     const double g = sum_bound(n), tiny2 = (4 * n + 8) * DBL_MIN;
     double Jm[kMaxDim][kMaxDim], Jr[kMaxDim][kMaxDim], Ca[kMaxDim][kMaxDim];
@@ -200,7 +201,7 @@ void Krawczyk::first_order(const double (&C)[kMaxDim][kMaxDim], bool point) {
 // to I - C S(X, m) (slopes: the Hessian term halved) or I - C J(X) (derivatives), with
 // J_ej(x) = J_ej(m) + sum_l H_ejl d_l, H_ejj = 2 c_ejj and H_ejl = H_elj = c_ejl.
 // Loops run over the rows i innermost, so they vectorise.
-void Krawczyk::second_order(const double (&C)[kMaxDim][kMaxDim], Enclosure enclosure, double* lower, double* upper) {
+CDPR_SIMD_CLONES void Krawczyk::second_order(const double (&C)[kMaxDim][kMaxDim], Enclosure enclosure, double* lower, double* upper) {
     const int n = n_;
     const QuadraticTerms& q = *quadratic_;
     const int P = static_cast<int>(q.pairs.size());
@@ -289,7 +290,7 @@ void Krawczyk::second_order(const double (&C)[kMaxDim][kMaxDim], Enclosure enclo
     }
 }
 
-bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded, Enclosure enclosure) {
+CDPR_SIMD_CLONES bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& w, bool& excluded, Enclosure enclosure) {
     const int n = n_;
     excluded = false;
     box.midpoint(m_);
