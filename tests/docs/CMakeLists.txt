@@ -1,5 +1,5 @@
 # The documentation test (test_docs.py): every shipped config is valid and every command of the
-# sh blocks of README.md and docs/*.md runs (about 5 minutes; the longest test: COST starts it first
+# sh blocks of README.md and docs/*.md runs (about 3 minutes; among the longest tests: COST starts it first
 # when ctest runs tests in parallel).
 # Registered for a Ninja Release build without sanitizers only: the documents' build commands
 # (cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release) rerun on this build folder, which they
