@@ -46,7 +46,7 @@ const char* paper_time(const std::string& config, model::Formulation f, bool pap
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
     int repeat = 5;
     double max_time = 120.0;
     bool redundant = false, shaving = false;
@@ -63,7 +63,15 @@ int main(int argc, char** argv) {
         else if (a == "--redundant") redundant = true;
         else if (a == "--tension-filter-only") pose_filter = model::PoseFilter::Tensions;
         else if (a == "--shaving") shaving = true;
-        else configs.push_back(a);
+        else if (a == "--help") {
+            std::puts("usage: bench_formulations [--repeat N] [--max-time S] [--formulations R1,R2,R2p,R3] [--redundant]\n"
+                      "         [--shaving] [--hc4 5a,5b,...] [--shaving-equations 5a,...] [--tension-filter-only]\n"
+                      "         [CONFIG.yaml ...]   (default: both paper examples)");
+            return 0;
+        } else if (a.rfind("--", 0) == 0) {
+            std::fprintf(stderr, "bench_formulations: unknown option or missing value: %s (see --help)\n", a.c_str());
+            return 2;
+        } else configs.push_back(a);
     }
     if (configs.empty()) configs = {CDPR_SOURCE_DIR "/configs/example1.yaml", CDPR_SOURCE_DIR "/configs/example2.yaml"};
     std::printf("%-10s %-4s %5s %9s %9s %9s %10s %6s %9s %9s %8s\n", "config", "form", "runs", "median_s", "min_s",
@@ -115,4 +123,7 @@ int main(int argc, char** argv) {
             std::fflush(stdout);
         }
     }
+} catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_formulations: %s\n", e.what());
+    return 2;
 }
