@@ -37,24 +37,31 @@ def ensure(prog, modules, argv):
         _fail(prog, f"{', '.join(modules)} missing from {venv} although it was set up; remove that folder and retry")
     with open(REQUIREMENTS, encoding="utf-8") as f:
         wanted = f.read()
-    try:
-        os.makedirs(os.path.dirname(venv), exist_ok=True)
-        lock = open(venv + ".lock", "w", encoding="utf-8")
-        fcntl.flock(lock, fcntl.LOCK_EX)  # released when this process exits or execs
-    except OSError as e:
-        _fail(prog, f"cannot lock {venv}.lock: {e}")
-    _set_up(prog, venv, python, wanted)
+    if not _set_up_already(venv, python, wanted):
+        _lock_and_set_up(prog, venv, python, wanted)
     script = os.path.abspath(sys.argv[0])
     os.execv(python, [python, script] + list(argv))
 
 
-def _set_up(prog, venv, python, wanted):
+def _set_up_already(venv, python, wanted):
     marker = os.path.join(venv, ".cdpr-requirements")
-    installed = None
-    if os.path.exists(marker):
-        with open(marker, encoding="utf-8") as f:
-            installed = f.read()
-    if installed != wanted or not os.path.exists(python):
+    if not (os.path.exists(marker) and os.path.exists(python)):
+        return False
+    with open(marker, encoding="utf-8") as f:
+        return f.read() == wanted
+
+
+def _lock_and_set_up(prog, venv, python, wanted):
+    # (a venv already set up needs no lock, so it may sit where this user cannot write)
+    try:
+        os.makedirs(os.path.dirname(venv), exist_ok=True)
+        lock = open(venv + ".lock", "w", encoding="utf-8")
+    except OSError as e:
+        _fail(prog, f"cannot open {venv}.lock: {e}")
+    with lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # held until the file closes
+        if _set_up_already(venv, python, wanted):  # by the script that held the lock before
+            return
         print(f"{prog}: setting up {venv} (python3 -m venv, pip install -r {REQUIREMENTS})", file=sys.stderr)
         steps = [] if os.path.exists(python) else [[sys.executable, "-m", "venv", venv]]
         steps.append([python, "-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-r", REQUIREMENTS])
@@ -66,5 +73,5 @@ def _set_up(prog, venv, python, wanted):
             if r.returncode != 0:
                 tail = (r.stderr or r.stdout).strip().splitlines()[-3:]
                 _fail(prog, f"{' '.join(step)} failed (exit {r.returncode}): " + " | ".join(tail))
-        with open(marker, "w", encoding="utf-8") as f:
+        with open(os.path.join(venv, ".cdpr-requirements"), "w", encoding="utf-8") as f:
             f.write(wanted)

@@ -49,7 +49,7 @@ def main():
                 serial_s = time.monotonic() - t0
         serial = read_solutions(os.path.join(cwd, "serial", "solutions.csv"))
         mpi = read_solutions(os.path.join(cwd, "mpi", "solutions.csv"))
-        # Killed at about 40 % of the serial time, then resumed.
+        # Killed at about 20 % of the serial time, then resumed.
         with open(os.path.join(cwd, "killed.yaml"), "w", encoding="utf-8") as f:
             f.write(base.replace(single_line, grid) + "checkpoint:\n  interval: 1\n")
         proc = subprocess.Popen([binary, "solve", "killed.yaml", "--out", "killed", "--quiet"], cwd=cwd,
@@ -57,8 +57,8 @@ def main():
         checkpoint = os.path.join(cwd, "killed.checkpoint")
         deadline = time.monotonic() + TIMEOUT_S
         while not os.path.exists(checkpoint) and proc.poll() is None and time.monotonic() < deadline:
-            time.sleep(0.1)  # the first checkpoint (every second), then about a third of the run
-        time.sleep(0.3 * serial_s)
+            time.sleep(0.1)  # the first checkpoint (every second), then about a fifth of the run (less
+        time.sleep(0.2 * serial_s)  # than the whole even if the serial run met a busier machine)
         proc.send_signal(signal.SIGKILL)
         proc.wait()
         if proc.returncode != -signal.SIGKILL:

@@ -51,7 +51,9 @@ def main():
 
         # SIGKILL: the lock file stays, the next run takes it over.
         killed = subprocess.Popen([binary, "solve", slow, "--out", out, "--quiet"])
-        time.sleep(0.5)
+        deadline = time.monotonic() + 60  # the lock taken, however loaded the machine
+        while not os.path.exists(out + ".lock") and killed.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.05)
         killed.send_signal(signal.SIGKILL)
         killed.wait()
         if not os.path.exists(out + ".lock"):
