@@ -28,8 +28,9 @@ Usage: test_docs.py SOURCE_DIR BUILD_DIR [--list]
     repetitions or runs per measurement, a shorter --max-time), the test suite's own
     commands (scripts/test, ctest) run one quick test rather than the whole suite, which holds
     this test, and the user guide's `pip install '.[plot]'` puts the module of BUILD_DIR/python
-    on the venv's path instead of compiling it again (the pip install test compiles it). A SHRINK entry whose command is no longer in the documents fails the test before
-    anything runs (the changed command would otherwise run at full size).
+    on the venv's path instead of compiling it again (the pip install test compiles it). A
+    SHRINK entry whose command is no longer in the documents fails the test before anything
+    runs (the changed command would otherwise run at full size).
     `cmake -S . -B build` and `cmake --build build` run with the real SOURCE_DIR and BUILD_DIR,
     so they reconfigure and build BUILD_DIR in place (given the scratch copy's symlink, CMake
     would take BUILD_DIR for a new folder and rebuild everything).
