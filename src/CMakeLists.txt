@@ -11,6 +11,7 @@ add_library(cdpr_core
   model/formulation_r1.cpp
   model/formulation_r2.cpp
   model/formulation_r3.cpp
+  model/homogeneous_newton.cpp
   model/input_frame_check.cpp
   model/lift_to_r1.cpp
   model/one_taut_families.cpp

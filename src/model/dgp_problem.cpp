@@ -11,6 +11,7 @@
 #include "cdpr/interval/fp_state.hpp"
 #include "cdpr/interval/tight_ops.hpp"
 #include "cdpr/model/formulation_r1.hpp"
+#include "cdpr/model/homogeneous_newton.hpp"
 #include "cdpr/model/lift_to_r1.hpp"
 #include "cdpr/solve/hc4_contractor.hpp"
 #include "cdpr/model/platform_pose.hpp"
@@ -186,11 +187,18 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
     Box pose_domain(9);
     for (int i = 0; i < 9; ++i) pose_domain[i] = canonical[i];
     auto minors = std::make_shared<const UnboundedTensionMinors>(robot_, pose_domain, spec.r2_tensions);
-    if (slack < 0) r1_.box_filter = [robot = robot_, cap, directions = TensionDirectionFilter(robot_), minors](Box& b) {
+    // Only boxes with an unbounded tension need it (it builds a tape and its quadratic terms; a
+    // capped problem's tensions are always bounded).
+    std::shared_ptr<const HomogeneousNewton> homogeneous;
+    if (slack < 0 && !(std::isfinite(cap[0]) && std::isfinite(cap[1]) && std::isfinite(cap[2])))
+        homogeneous = std::make_shared<const HomogeneousNewton>(robot_, pose_domain);
+    if (slack < 0) r1_.box_filter = [robot = robot_, cap, directions = TensionDirectionFilter(robot_), minors, homogeneous](Box& b) {
         const solve::FilterResult f = contract_tensions(robot, b, cap);
         if (f != solve::FilterResult::Kept || b.bounded()) return f;
-        // Tensions still unbounded (no cap): what holds at an equilibrium with any tensions.
+        // Tensions still unbounded (no cap): what holds at an equilibrium with any tensions; then,
+        // on a narrow enough pose box, Newton in bounded tensions (homogeneous_newton.hpp).
         if (!directions.contract(b) || !minors->contract(b)) return solve::FilterResult::Empty;
+        if (homogeneous && !homogeneous->contract(b)) return solve::FilterResult::Empty;
         return f;
     };
     const Formulation f = spec_.formulation;

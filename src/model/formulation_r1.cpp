@@ -16,8 +16,11 @@ namespace {
 // residuals come from one formula.
 // `slack` (0..2, or -1: none): that cable is slack, its tension 0 and its slot y[9 + slack]
 // the slack variable s = rho^2 - |b - a|^2 (formulation_r1.hpp).
+// `homogeneous`: the tension slots hold w_i = tau_i / (1 + tau_1 + tau_2 + tau_3) instead
+// (formulation_r1.hpp, build_r1h), and the equilibrium rows are multiplied by
+// w_0 = 1 - w_1 - w_2 - w_3 = 1 / (1 + sum tau): the load terms carry w_0.
 template <class T, class Lift>
-std::array<T, 12> r1_equations(const CanonicalRobot& r, const T* y, Lift lift, int slack = -1) {
+std::array<T, 12> r1_equations(const CanonicalRobot& r, const T* y, Lift lift, int slack = -1, bool homogeneous = false) {
     const T x[3][3] = {{y[0], y[1], y[2]}, {y[3], y[4], y[5]}, {y[6], y[7], y[8]}};
     const T* tau = y + 9;
     std::array<T, 12> f;
@@ -31,12 +34,12 @@ std::array<T, 12> r1_equations(const CanonicalRobot& r, const T* y, Lift lift, i
     const auto gb1 = detail::center_of_mass_xy_from_b1<T>(r, y, lift);
     const T gx = x[0][0] + gb1[0];
     const T gy = x[0][1] + gb1[1];
-    const double Q = r.load;
+    const T Q = homogeneous ? lift(r.load) * (lift(1.0) - tau[0] - tau[1] - tau[2]) : lift(r.load);
     for (int k = 0; k < 3; ++k) {
         T s = (x[first][k] - lift(r.a[first](k))) * t[first];
         for (int i = first + 1; i < 3; ++i)
             if (i != slack) s = s + (x[i][k] - lift(r.a[i](k))) * t[i];
-        f[6 + k] = k == 2 ? s - lift(Q) : s;
+        f[6 + k] = k == 2 ? s - Q : s;
     }
     // Moments about the canonical origin A1: (a_i x b_i) for each cable.
     auto moment = [&](int i, int k) {
@@ -48,8 +51,8 @@ std::array<T, 12> r1_equations(const CanonicalRobot& r, const T* y, Lift lift, i
         T s = moment(first, k) * t[first];
         for (int i = first + 1; i < 3; ++i)
             if (i != slack) s = s + moment(i, k) * t[i];
-        if (k == 0) s = s - lift(Q) * gy;
-        if (k == 1) s = s + lift(Q) * gx;
+        if (k == 0) s = s - Q * gy;
+        if (k == 1) s = s + Q * gx;
         f[9 + k] = s;
     }
     return f;
@@ -84,15 +87,12 @@ std::array<T, 3> screw_equations(const CanonicalRobot& r, const T* y, Lift lift)
     return {equation(0, 1, 2), equation(1, 0, 2), equation(2, 0, 1)};
 }
 
-}  // namespace
-
-solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain, bool redundant, int slack) {
-    if (slack < -1 || slack > 2) throw std::invalid_argument("build_r1: the slack cable is 0, 1, 2 or -1 (none)");
+solve::System build(const CanonicalRobot& robot, const interval::Box& domain, bool redundant, int slack, bool homogeneous) {
     expr::Graph graph;  // the tape copies what it needs
     Expr y[12];
     for (int i = 0; i < 12; ++i) y[i] = expr::variable(graph, i);
     auto lift = [&](const auto& c) { return expr::constant(graph, c); };
-    const auto f = r1_equations<Expr>(robot, y, lift, slack);
+    const auto f = r1_equations<Expr>(robot, y, lift, slack, homogeneous);
     std::vector<Expr> extra;
     if (redundant && slack < 0) {
         const auto screws = screw_equations<Expr>(robot, y, lift);
@@ -109,9 +109,25 @@ solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain,
     s.tape = expr::Tape(graph, equations, 12);
     s.names = {"x1", "y1", "z1", "x2", "y2", "z2", "x3", "y3", "z3", "tau1", "tau2", "tau3"};
     if (slack >= 0) s.names[9 + slack] = "slack" + std::to_string(slack + 1) + "_sq";
+    if (homogeneous) s.names = {"x1", "y1", "z1", "x2", "y2", "z2", "x3", "y3", "z3", "w1", "w2", "w3"};
     s.domain = domain;
     s.split_first = 9;  // the pose before the tensions (solve/system.hpp)
     return s;
+}
+
+}  // namespace
+
+solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain, bool redundant, int slack) {
+    if (slack < -1 || slack > 2) throw std::invalid_argument("build_r1: the slack cable is 0, 1, 2 or -1 (none)");
+    return build(robot, domain, redundant, slack, false);
+}
+
+solve::System build_r1h(const CanonicalRobot& robot, const interval::Box& domain) {
+    return build(robot, domain, false, -1, true);
+}
+
+std::array<double, 12> r1h_residuals(const CanonicalRobot& robot, const double* y) {
+    return r1_equations<double>(robot, y, detail::PointLift{}, -1, true);
 }
 
 std::vector<std::string> r1_equation_names(bool redundant) {

@@ -224,6 +224,53 @@ solve::FilterResult contract_two_tensions(const CanonicalRobot& r, interval::Box
     return solve::FilterResult::Kept;
 }
 
+solve::FilterResult contract_homogeneous_tensions(const CanonicalRobot& r, interval::Box& box) {
+    // w_1 + w_2 + w_3 <= 1, each against the others.
+    for (int i = 0; i < 3; ++i) {
+        const double rest = (Interval(1.0) - box[9 + (i + 1) % 3] - box[9 + (i + 2) % 3]).hi();
+        if (!(rest >= 0.0)) return solve::FilterResult::Empty;
+        box[9 + i] = interval::intersect(box[9 + i], Interval(0.0, rest));
+        if (box[9 + i].is_empty()) return solve::FilterResult::Empty;
+    }
+    // The force rows times w_0 = 1 - sum w: sum_i (b_i - a_i) u_i + Q e_z sum_i rho_i u_i = Q e_z
+    // with u_i = w_i / rho_i, a linear system M u = Q e_z over the pose box.
+    Interval u[3], M[3][3];
+    Eigen::Matrix3d mid;
+    for (int i = 0; i < 3; ++i) {
+        u[i] = box[9 + i] * r.exact.inv_rho[i];
+        for (int k = 0; k < 3; ++k) {
+            M[k][i] = box[3 * i + k] - Interval(r.a[i](k));
+            if (k == 2) M[k][i] += Interval(r.load) * Interval(r.rho[i]);
+            mid(k, i) = M[k][i].mid();
+        }
+    }
+    if (!mid.allFinite()) return solve::FilterResult::Kept;
+    Eigen::FullPivLU<Eigen::Matrix3d> lu(mid);
+    if (!lu.isInvertible()) return solve::FilterResult::Kept;
+    const Eigen::Matrix3d C = lu.inverse();
+    Interval CM[3][3], Cb[3];
+    for (int i = 0; i < 3; ++i) {
+        Cb[i] = C(i, 2) * Interval(r.load);
+        for (int j = 0; j < 3; ++j) {
+            Interval v(0.0);
+            for (int k = 0; k < 3; ++k) v += C(i, k) * M[k][j];
+            CM[i][j] = v;
+        }
+    }
+    for (int i = 0; i < 3; ++i) {
+        Interval v = Cb[i];
+        for (int j = 0; j < 3; ++j)
+            if (j != i) v -= CM[i][j] * u[j];
+        u[i] = interval::intersect_quotient(u[i], v, CM[i][i]);
+        if (u[i].is_empty()) return solve::FilterResult::Empty;
+    }
+    for (int i = 0; i < 3; ++i) {
+        box[9 + i] = interval::intersect(box[9 + i], u[i] * Interval(r.rho[i]));
+        if (box[9 + i].is_empty()) return solve::FilterResult::Empty;
+    }
+    return solve::FilterResult::Kept;
+}
+
 solve::FilterResult enclose_tensions(const CanonicalRobot& r, const interval::Box& pose, std::array<Interval, 3>& tensions) {
     interval::Box box(12);
     for (int i = 0; i < 9; ++i) box[i] = pose[i];

@@ -24,6 +24,17 @@ namespace cdpr::model {
 solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain, bool redundant = false,
                        int slack = -1);
 
+// R1 in homogeneous tensions ("R1h", homogeneous_newton.hpp; not a formulation a config can
+// choose): the tension slots hold
+// w_i = tau_i / (1 + tau_1 + tau_2 + tau_3) (tau in units of |load|), so every unknown is bounded
+// ([0, 1], with w_1 + w_2 + w_3 <= 1) even without a tension cap, and the equilibrium rows are
+// multiplied by w_0 = 1 - w_1 - w_2 - w_3 = 1 / (1 + sum tau) > 0: they stay quadratic, and on
+// w_0 > 0 their zeros are those of R1 (tau_i = w_i / w_0). Names w1 w2 w3; the equations are
+// named as R1's (no redundant ones). `domain`: 12 intervals, w_i within [0, 1].
+solve::System build_r1h(const CanonicalRobot& robot, const interval::Box& domain);
+// Its 12 residuals at a point (x1..z3, w1..w3), in double.
+std::array<double, 12> r1h_residuals(const CanonicalRobot& robot, const double* y);
+
 // The names of the equations of build_r1, in tape order: 5a 5b 5c 6a 6b 6c 10a .. 10f, then, with
 // `redundant`, axis23 axis13 axis12 (the moment about the axis through B2 B3, B1 B3, B1 B2).
 std::vector<std::string> r1_equation_names(bool redundant);

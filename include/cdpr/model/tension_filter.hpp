@@ -39,6 +39,10 @@ solve::FilterResult contract_tensions(const CanonicalRobot& robot, interval::Box
 solve::FilterResult contract_two_tensions(const CanonicalRobot& robot, interval::Box& box, const std::array<double, 3>& cap,
                                           int slack);
 
+// R1h layout (formulation_r1.hpp: w_i = tau_i / (1 + sum tau) at 9..11): w_1 + w_2 + w_3 <= 1,
+// then one Gauss-Seidel sweep on the force rows multiplied by w_0 = 1 - sum w, linear in w.
+solve::FilterResult contract_homogeneous_tensions(const CanonicalRobot& robot, interval::Box& box);
+
 // Pose layout (R2, R3: x1..z3 at 0..8, no tension unknowns): narrows `tensions` (in: the
 // range searched) to those some pose of the box can balance, by the same sweep. Where mid(A) is
 // singular nothing is narrowed and the box is kept.
