@@ -65,7 +65,7 @@ TEST_CASE("R1h's equations vanish at every equilibrium, mapped to w", "[model][h
 TEST_CASE("the homogeneous Newton keeps every equilibrium and bounds its tensions", "[model][homogeneous]") {
     const interval::ScopedFpState fp;
     std::mt19937_64 rng(1223);
-    int cases = 0, bounded = 0, excluded = 0;
+    int cases = 0, bounded = 0, excluded = 0, applied = 0;
     while (cases < 30) {
         auto known = test::random_known_equilibrium(rng);
         if (!known) continue;
@@ -88,6 +88,7 @@ TEST_CASE("the homogeneous Newton keeps every equilibrium and bounds its tension
                     for (int i = 9; i < 12; ++i)
                         b[i] = i == 5 + variant ? Interval(c[i] * (1 - 1e-6), kInf) : Interval(0.01 * c[i], 2.0 * c[i]);
                 INFO("case " << cases << ", h " << h << ", variant " << variant);
+                if (newton.applies(b)) ++applied;
                 REQUIRE(newton.contract(b));
                 for (int i = 0; i < 12; ++i) CHECK(b[i].contains(c[i]));
                 if (h == 1e-7 && b.bounded()) ++bounded;
@@ -107,7 +108,9 @@ TEST_CASE("the homogeneous Newton keeps every equilibrium and bounds its tension
         REQUIRE(newton.contract(wide));
         for (int i = 0; i < 12; ++i) CHECK((wide[i].lo() == untouched[i].lo() && wide[i].hi() == untouched[i].hi()));
     }
-    // It does something: tiny boxes get bounded tensions, boxes away from the root are excluded.
+    // It does something: it works on most of these boxes (not only on the tiny ones), tiny
+    // boxes get bounded tensions, boxes away from the root are excluded.
+    CHECK(applied > 30 * 7 * 3);
     CHECK(bounded > 100);
     CHECK(excluded > 20);
 }
