@@ -187,8 +187,8 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
     Box pose_domain(9);
     for (int i = 0; i < 9; ++i) pose_domain[i] = canonical[i];
     auto minors = std::make_shared<const UnboundedTensionMinors>(robot_, pose_domain, spec.r2_tensions);
-    // Only boxes with an unbounded tension need it (it builds a tape and its quadratic terms; a
-    // capped problem's tensions are always bounded).
+    // Only boxes with an unbounded tension need it (it builds a tape; a capped problem's
+    // tensions are always bounded).
     std::shared_ptr<const HomogeneousNewton> homogeneous;
     if (slack < 0 && !(std::isfinite(cap[0]) && std::isfinite(cap[1]) && std::isfinite(cap[2])))
         homogeneous = std::make_shared<const HomogeneousNewton>(robot_, pose_domain);

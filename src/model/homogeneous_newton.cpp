@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include "cdpr/model/formulation_r1.hpp"
 #include "cdpr/model/tension_filter.hpp"

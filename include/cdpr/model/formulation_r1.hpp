@@ -25,13 +25,13 @@ solve::System build_r1(const CanonicalRobot& robot, const interval::Box& domain,
                        int slack = -1);
 
 // R1 in homogeneous tensions ("R1h", homogeneous_newton.hpp; not a formulation a config can
-// choose): the tension slots hold
-// w_i = tau_i / (1 + tau_1 + tau_2 + tau_3) (tau in units of |load|), so every unknown is bounded
-// ([0, 1], with w_1 + w_2 + w_3 <= 1) even without a tension cap, and the equilibrium rows are
-// multiplied by w_0 = 1 - w_1 - w_2 - w_3 = 1 / (1 + sum tau) > 0: on w_0 > 0 their zeros are
-// those of R1 (tau_i = w_i / w_0). Not quadratic where G is off the platform's plane (w_0 times
-// g, which is quadratic in the pose there), so Krawczyk uses its slope form on it. Names w1 w2 w3; the equations are
-// named as R1's (no redundant ones). `domain`: 12 intervals, w_i within [0, 1].
+// choose): the tension slots hold w_i = tau_i / (1 + tau_1 + tau_2 + tau_3) (tau in units of
+// |load|), so every unknown is bounded ([0, 1], with w_1 + w_2 + w_3 <= 1) even without a tension
+// cap, and the equilibrium rows are multiplied by w_0 = 1 - w_1 - w_2 - w_3 = 1 / (1 + sum tau)
+// > 0: on w_0 > 0 their zeros are those of R1 (tau_i = w_i / w_0). Not quadratic where G is off
+// the platform's plane (w_0 times g, which is quadratic in the pose there), so Krawczyk uses its
+// slope form on it. Names w1 w2 w3; the equations are named as R1's (no redundant ones).
+// `domain`: 12 intervals, w_i within [0, 1].
 solve::System build_r1h(const CanonicalRobot& robot, const interval::Box& domain);
 // Its 12 residuals at a point (x1..z3, w1..w3), in double.
 std::array<double, 12> r1h_residuals(const CanonicalRobot& robot, const double* y);
