@@ -94,6 +94,28 @@ bool force_rows(const CanonicalRobot& r, const interval::Box& box, Interval (&A)
     return true;
 }
 
+// One preconditioned Gauss-Seidel sweep on A t = (0, 0, Q), narrowing t in place: every solution
+// has t = C b + (I - C A) t. False when some t_i becomes empty.
+bool gauss_seidel(const CanonicalRobot& r, const Eigen::Matrix3d& C, const Interval (&A)[3][3], Interval (&t)[3]) {
+    Interval CA[3][3], Cb[3];
+    for (int i = 0; i < 3; ++i) {
+        Cb[i] = C(i, 2) * Interval(r.load);  // the right-hand side is (0, 0, Q)
+        for (int j = 0; j < 3; ++j) {
+            Interval s(0.0);
+            for (int k = 0; k < 3; ++k) s += C(i, k) * A[k][j];
+            CA[i][j] = s;
+        }
+    }
+    for (int i = 0; i < 3; ++i) {
+        Interval s = Cb[i];
+        for (int j = 0; j < 3; ++j)
+            if (j != i) s -= CA[i][j] * t[j];
+        t[i] = interval::intersect_quotient(t[i], s, CA[i][i]);
+        if (t[i].is_empty()) return false;
+    }
+    return true;
+}
+
 // One sweep on box (R1 layout); false when some tension interval becomes empty.
 bool sweep(const CanonicalRobot& r, interval::Box& box) {
     Interval t[3];
@@ -108,24 +130,7 @@ bool sweep(const CanonicalRobot& r, interval::Box& box) {
         if (!std::isfinite(bound)) bound = tension_bound_six_rows(r, box);
         for (int i = 0; i < 3; ++i) t[i] = interval::intersect(t[i], Interval(-bound, bound));
     }
-    if (regular) {
-        Interval CA[3][3], Cb[3];
-        for (int i = 0; i < 3; ++i) {
-            Cb[i] = C(i, 2) * Interval(r.load);  // the right-hand side is (0, 0, Q)
-            for (int j = 0; j < 3; ++j) {
-                Interval s(0.0);
-                for (int k = 0; k < 3; ++k) s += C(i, k) * A[k][j];
-                CA[i][j] = s;
-            }
-        }
-        for (int i = 0; i < 3; ++i) {
-            Interval s = Cb[i];
-            for (int j = 0; j < 3; ++j)
-                if (j != i) s -= CA[i][j] * t[j];
-            t[i] = interval::intersect_quotient(t[i], s, CA[i][i]);
-            if (t[i].is_empty()) return false;
-        }
-    }
+    if (regular && !gauss_seidel(r, C, A, t)) return false;
     for (int i = 0; i < 3; ++i) {
         box[9 + i] = interval::intersect(box[9 + i], t[i] * Interval(r.rho[i]));  // tau = rho t, exact rho
         if (box[9 + i].is_empty()) return false;
@@ -247,23 +252,7 @@ solve::FilterResult contract_homogeneous_tensions(const CanonicalRobot& r, inter
     if (!mid.allFinite()) return solve::FilterResult::Kept;
     Eigen::FullPivLU<Eigen::Matrix3d> lu(mid);
     if (!lu.isInvertible()) return solve::FilterResult::Kept;
-    const Eigen::Matrix3d C = lu.inverse();
-    Interval CM[3][3], Cb[3];
-    for (int i = 0; i < 3; ++i) {
-        Cb[i] = C(i, 2) * Interval(r.load);
-        for (int j = 0; j < 3; ++j) {
-            Interval v(0.0);
-            for (int k = 0; k < 3; ++k) v += C(i, k) * M[k][j];
-            CM[i][j] = v;
-        }
-    }
-    for (int i = 0; i < 3; ++i) {
-        Interval v = Cb[i];
-        for (int j = 0; j < 3; ++j)
-            if (j != i) v -= CM[i][j] * u[j];
-        u[i] = interval::intersect_quotient(u[i], v, CM[i][i]);
-        if (u[i].is_empty()) return solve::FilterResult::Empty;
-    }
+    if (!gauss_seidel(r, lu.inverse(), M, u)) return solve::FilterResult::Empty;
     for (int i = 0; i < 3; ++i) {
         box[9 + i] = interval::intersect(box[9 + i], u[i] * Interval(r.rho[i]));
         if (box[9 + i].is_empty()) return solve::FilterResult::Empty;
