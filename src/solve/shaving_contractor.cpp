@@ -1,5 +1,7 @@
 #include "cdpr/solve/shaving_contractor.hpp"
 
+#include <cmath>
+
 namespace cdpr::solve {
 
 using interval::Box;
@@ -17,7 +19,9 @@ bool ShavingContractor::slice_is_empty(const Box& box, std::size_t var, const In
 bool ShavingContractor::contract(Box& box, expr::Workspace& w, std::uint64_t& calls) const {
     for (std::size_t var = 0; var < box.size(); ++var) {
         // Left end: cut [lo, lo + width) while it is empty, doubling the width after each cut.
-        for (double width = delta_; box[var].width() > 0.0; width *= 2.0) {
+        // An unbounded end (a tension without a cap) has no slice to cut; the slice that would
+        // reach past DBL_MAX is the whole rest.
+        for (double width = delta_; box[var].width() > 0.0 && std::isfinite(box[var].lo()); width *= 2.0) {
             const Interval x = box[var];
             const double cut = x.lo() + width;
             if (cut >= x.hi()) {  // the slice is the whole rest of the variable
@@ -28,10 +32,10 @@ bool ShavingContractor::contract(Box& box, expr::Workspace& w, std::uint64_t& ca
             box[var] = {cut, x.hi()};
         }
         // Right end, the same mirrored.
-        for (double width = delta_; box[var].width() > 0.0; width *= 2.0) {
+        for (double width = delta_; box[var].width() > 0.0 && std::isfinite(box[var].hi()); width *= 2.0) {
             const Interval x = box[var];
             const double cut = x.hi() - width;
-            if (cut <= x.lo()) break;  // the left pass proved the rest non-empty
+            if (!(cut > x.lo())) break;  // the left pass proved the rest non-empty
             if (!slice_is_empty(box, var, {cut, x.hi()}, w, calls)) break;
             box[var] = {x.lo(), cut};
         }

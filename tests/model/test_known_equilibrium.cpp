@@ -49,3 +49,37 @@ TEST_CASE("random robots with a known equilibrium: the solver returns it", "[mod
     }
     CHECK(found_certified >= 3);  // most cases finish within the cap
 }
+
+TEST_CASE("with 3B shaving and no tension cap the solver returns the known equilibrium", "[model][property]") {
+    // The shaving once cut slices off the unbounded end of a tension: its bounds became NaN and
+    // the whole domain was discarded at the first box.
+    std::mt19937_64 rng(2412);
+    solve::SearchOptions options;
+    options.shaving = true;
+    int cases = 0, found = 0;
+    for (int attempts = 0; cases < 4; ++attempts) {
+        REQUIRE(attempts < 10000);
+        auto known = test::random_known_equilibrium(rng);
+        if (!known) continue;
+        known->spec.tension_max.reset();
+        ++cases;
+        const model::DgpProblem p(known->spec);
+        solve::SerialDriver driver(p.system(), options);
+        solve::DriveControl control;
+        control.limits.max_time_s = 8.0;
+        const auto r = driver.run({{p.canonical_domain()}, {}, {}}, control);
+        const auto canonical = test::to_canonical(p, known->pose);
+        bool held = false;
+        for (const auto& s : r.solutions) {
+            bool same = true;
+            for (int i = 0; i < 12; ++i) same = same && std::fabs(s.point[i] - canonical[i]) < 1e-6;
+            held = held || same;
+        }
+        for (const auto& b : r.pending) held = held || b.contains(canonical);
+        INFO("case " << cases << ": complete " << r.complete() << ", " << r.solutions.size() << " solutions, "
+                     << r.stats.boxes << " boxes");
+        CHECK(held);
+        found += r.complete() && held;
+    }
+    CHECK(found >= 2);
+}
