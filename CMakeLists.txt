@@ -61,7 +61,7 @@ install(TARGETS cdpr-dgp)
 install(PROGRAMS scripts/mpirun-cdpr TYPE BIN)
 set(_cdpr_scripts ${CMAKE_INSTALL_DATADIR}/cdpr-dgp/scripts)
 install(PROGRAMS scripts/sweep scripts/plot scripts/plot_poses scripts/plot_map scripts/plot_path scripts/to-parquet scripts/population
-                 scripts/trace-model
+                 scripts/compare scripts/trace-model
         DESTINATION ${_cdpr_scripts})
 install(FILES scripts/cdpr_paths.py scripts/equilibrium_check.py scripts/venv_setup.py scripts/requirements.txt
               python/cdpr_dgp/poses_plot.py python/cdpr_dgp/map_plot.py python/cdpr_dgp/path_plot.py

@@ -85,7 +85,7 @@ class UnboundedTensionMinors {
 public:
     UnboundedTensionMinors(const CanonicalRobot& robot, const Box& pose, R2Tensions t)
         : r3_(build_system(Formulation::R3, robot, pose, false, t)),
-          hc4_(r3_.tape, {0, 1, 2, 3, 4, 5, 6, 7, 8}, solve::SearchOptions{}.hc4_ratio) {}
+          hc4_(r3_.tape, {0, 1, 2, 3, 4, 5, 6, 7, 8}, solve::kFilterHc4Ratio) {}
     UnboundedTensionMinors(const UnboundedTensionMinors&) = delete;  // hc4_ points into r3_'s tape
     bool contract(Box& b) const {
         thread_local expr::Workspace w;  // one per thread: shared by copies of the filter

@@ -9,7 +9,6 @@
 
 #include "cdpr/model/formulation_r1.hpp"
 #include "cdpr/model/tension_filter.hpp"
-#include "cdpr/solve/search_options.hpp"
 
 namespace cdpr::model {
 
@@ -56,7 +55,7 @@ Interval homogeneous(const Box& b, int i) {
 HomogeneousNewton::HomogeneousNewton(const CanonicalRobot& robot, const Box& pose)
     : robot_(robot),
       r1h_(build_r1h(robot, with_unit_w(pose))),
-      hc4_(r1h_.tape, hc4_equations(), solve::SearchOptions{}.hc4_ratio),
+      hc4_(r1h_.tape, hc4_equations(), solve::kFilterHc4Ratio),
       newton_(r1h_.tape),
       id_(next_id.fetch_add(1)) {
     for (int i = 0; i < 9; ++i) {

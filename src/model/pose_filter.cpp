@@ -3,7 +3,6 @@
 #include "cdpr/model/formulation_r1.hpp"
 #include "cdpr/model/tension_filter.hpp"
 #include "cdpr/solve/hc4_contractor.hpp"
-#include "cdpr/solve/search_options.hpp"
 
 namespace cdpr::model {
 
@@ -14,7 +13,7 @@ struct PoseBoxFilter::Equilibrium {
     solve::System r1;
     solve::Hc4Contractor hc4;  // points into r1's tape: this struct never moves (held by a shared_ptr)
     Equilibrium(const CanonicalRobot& robot, const Box& domain)
-        : r1(build_r1(robot, domain)), hc4(r1.tape, {6, 7, 8, 9, 10, 11}, solve::SearchOptions{}.hc4_ratio) {}
+        : r1(build_r1(robot, domain)), hc4(r1.tape, {6, 7, 8, 9, 10, 11}, solve::kFilterHc4Ratio) {}
 };
 
 PoseBoxFilter::PoseBoxFilter(const CanonicalRobot& robot, const std::array<Interval, 3>& tension_range, PoseFilter kind)

@@ -6,7 +6,6 @@
 #include "cdpr/expr/graph.hpp"
 #include "cdpr/expr/tape.hpp"
 #include "cdpr/solve/hc4_contractor.hpp"
-#include "cdpr/solve/search_options.hpp"
 #include "pose_terms.hpp"
 
 namespace cdpr::model {
@@ -52,7 +51,7 @@ struct TensionDirectionFilter::Tape {
     expr::Tape tape;
     solve::Hc4Contractor hc4;  // points into `tape`: this struct never moves (held by a shared_ptr)
     explicit Tape(const CanonicalRobot& robot)
-        : tape(direction_tape(robot)), hc4(tape, {0, 1, 2, 3, 4, 5, 6}, solve::SearchOptions{}.hc4_ratio) {}
+        : tape(direction_tape(robot)), hc4(tape, {0, 1, 2, 3, 4, 5, 6}, solve::kFilterHc4Ratio) {}
 };
 
 TensionDirectionFilter::TensionDirectionFilter(const CanonicalRobot& robot) : tape_(std::make_shared<const Tape>(robot)) {}

@@ -24,7 +24,7 @@ EXPECTED = [
     "share/cdpr-dgp/configs/example1.yaml", "share/cdpr-dgp/configs/example2.yaml",
     "include/cdpr/model/dgp_problem.hpp", "include/cdpr/solve/serial_driver.hpp", "include/cdpr/io/config.hpp",
 ] + [f"share/cdpr-dgp/scripts/{s}" for s in [
-    "sweep", "plot", "plot_poses", "population", "trace-model", "equilibrium_check.py", "venv_setup.py",
+    "sweep", "plot", "plot_poses", "population", "compare", "trace-model", "equilibrium_check.py", "venv_setup.py",
     "requirements.txt", "cdpr_paths.py", "cdpr_installed.py"]]
 NOT_INSTALLED = ["include/cdpr/parallel/master.hpp"]  # the MPI layer's: its library is not installed
 PATHS = "import sys; sys.path.insert(0, sys.argv[1]); import cdpr_paths as p; print(p.BINARY); print(p.LAUNCHER); print(p.VENV)"

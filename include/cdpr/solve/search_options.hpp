@@ -1,6 +1,7 @@
 #pragma once
-// The tunable parts of the search. Defaults are what measured fastest on the paper's examples
-// (see docs/performance.md and tests/bench).
+// The tunable parts of the search. The defaults of hc4_ratio and fixpoint_ratio are those with
+// the least time on the robot population (scripts/population; docs/performance.md, "Choosing
+// the defaults"); the others were chosen on the paper's examples and checked on the population.
 #include <cstdint>
 #include <string>
 
@@ -12,8 +13,8 @@ struct SearchOptions {
     double epsilon = 1e-3;          // boxes narrower than this in every variable stop splitting
     bool shaving = false;           // run 3B shaving (filter F2) once per box before bisecting
     double shaving_delta = 1e-2;    // the first slice width of 3B (doubled after each success)
-    double hc4_ratio = 0.1;         // repeat HC4 while some variable shrinks by more than this
-    double fixpoint_ratio = 0.5;    // repeat HC4 -> Newton while the box shrinks below this
+    double hc4_ratio = 0.3;         // repeat HC4 while some variable shrinks by more than this
+    double fixpoint_ratio = 0.7;    // repeat HC4 -> Newton while the box shrinks below this
     int newton_iterations = 8;      // at most this many Krawczyk steps per round
     Bisector bisector = Bisector::LargestFirst;
 };
