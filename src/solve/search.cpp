@@ -166,7 +166,11 @@ Search::Fate Search::process(Box& box, SolutionSet& found, SearchStats& stats) {
             ++stats.discarded;
             return Fate::Discarded;
         }
-        if (box.max_width() < options_.epsilon) return process(box, found, stats);
+        // As small as it gets now (the same test as above: an unbounded tension's width is
+        // infinite, so max_width() would never say so): a solution, not a box to split.
+        bool now_small = true;
+        for (std::size_t i = 0; i < box.size() && now_small; ++i) now_small = !worth_splitting(box, i);
+        if (now_small) return process(box, found, stats);
     }
     return Fate::Split;
 }

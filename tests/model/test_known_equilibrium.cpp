@@ -66,14 +66,14 @@ TEST_CASE("with 3B shaving and no tension cap the solver returns the known equil
         const model::DgpProblem p(known->spec);
         solve::SerialDriver driver(p.system(), options);
         solve::DriveControl control;
-        control.limits.max_time_s = 8.0;
+        control.limits.max_boxes = 50000;  // not a time: the same runs under the sanitizers
         const auto r = driver.run({{p.canonical_domain()}, {}, {}}, control);
         const auto canonical = test::to_canonical(p, known->pose);
         bool held = false;
         for (const auto& s : r.solutions) {
-            bool same = true;
-            for (int i = 0; i < 12; ++i) same = same && std::fabs(s.point[i] - canonical[i]) < 1e-6;
-            held = held || same;
+            bool close = true;
+            for (int i = 0; i < 12; ++i) close = close && std::fabs(s.point[i] - canonical[i]) < 1e-6;
+            held = held || close || s.enclosure.contains(canonical);
         }
         for (const auto& b : r.pending) held = held || b.contains(canonical);
         INFO("case " << cases << ": complete " << r.complete() << ", " << r.solutions.size() << " solutions, "
@@ -81,5 +81,5 @@ TEST_CASE("with 3B shaving and no tension cap the solver returns the known equil
         CHECK(held);
         found += r.complete() && held;
     }
-    CHECK(found >= 2);
+    CHECK(found == cases);  // each takes a few thousand boxes
 }

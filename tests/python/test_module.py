@@ -189,10 +189,10 @@ def test_two_taut_stability_agrees_with_the_potential_energy():
         change = lowest_potential_change(robot, b, taut, rng)
         assert (change > 0) == (s["stability"] == "stable"), (s["id"], s["taut"], s["stability"], change)
         checked += 1
-    # The five taut ones and most two-taut ones: a boundary solution reported where a taut
-    # cable's tension is 0 is undecided, and which boundary points are reported depends on the
-    # search's heuristics (11 of 17 checked with hc4_ratio 0.3 and fixpoint_ratio 0.7, 15 with
-    # 0.1 and 0.5).
+    # The five taut ones and half or more of the twelve two-taut ones: a boundary solution
+    # reported where a taut cable's tension is 0 is undecided, and which boundary points are
+    # reported depends on the search's heuristics (of the 17 solutions, 11 checked with
+    # hc4_ratio 0.3 and fixpoint_ratio 0.7, 15 with 0.1 and 0.5).
     assert checked >= 10
 
 

@@ -1,7 +1,9 @@
 #pragma once
-// The tunable parts of the search. The defaults of hc4_ratio and fixpoint_ratio are those with
-// the least time on the robot population (scripts/population; docs/performance.md, "Choosing
-// the defaults"); the others were chosen on the paper's examples and checked on the population.
+// The tunable parts of the search. hc4_ratio and fixpoint_ratio: of the settings fastest on the
+// robot population (their times tie within the noise; docs/performance.md, "Choosing the
+// defaults"), the one with the fewest boxes. newton_iterations, the bisector and shaving were
+// chosen on the paper's examples and checked on the population; epsilon is the user's
+// resolution, and shaving_delta matters only with shaving.
 #include <cstdint>
 #include <string>
 

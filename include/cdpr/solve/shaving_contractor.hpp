@@ -1,7 +1,7 @@
 #pragma once
 // Filter F2 (3B consistency, paper Sec. 4.4.2): for each variable, try to cut a slice of width
-// delta off each end with HC4 on the slice; after each cut the slice doubles, until a slice
-// survives. Every cut slice is proved to hold no solution.
+// delta off each finite end with HC4 on the slice; after each cut the slice doubles, until a
+// slice survives. Every cut slice is proved to hold no solution.
 #include "cdpr/solve/hc4_contractor.hpp"
 
 namespace cdpr::solve {
