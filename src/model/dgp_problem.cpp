@@ -1,6 +1,7 @@
 #include "cdpr/model/dgp_problem.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -10,14 +11,16 @@
 
 #include "cdpr/interval/fp_state.hpp"
 #include "cdpr/interval/tight_ops.hpp"
+#include "cdpr/model/filter_hc4_ratio.hpp"
 #include "cdpr/model/formulation_r1.hpp"
 #include "cdpr/model/homogeneous_newton.hpp"
 #include "cdpr/model/lift_to_r1.hpp"
-#include "cdpr/solve/hc4_contractor.hpp"
 #include "cdpr/model/platform_pose.hpp"
 #include "cdpr/model/pose_filter.hpp"
 #include "cdpr/model/tension_direction_filter.hpp"
 #include "cdpr/model/tension_filter.hpp"
+#include "cdpr/model/tension_recovery.hpp"
+#include "cdpr/solve/hc4_contractor.hpp"
 #include "cdpr/solve/krawczyk.hpp"
 #include "cdpr/solve/solution_set.hpp"
 
@@ -85,7 +88,7 @@ class UnboundedTensionMinors {
 public:
     UnboundedTensionMinors(const CanonicalRobot& robot, const Box& pose, R2Tensions t)
         : r3_(build_system(Formulation::R3, robot, pose, false, t)),
-          hc4_(r3_.tape, {0, 1, 2, 3, 4, 5, 6, 7, 8}, solve::kFilterHc4Ratio) {}
+          hc4_(r3_.tape, {0, 1, 2, 3, 4, 5, 6, 7, 8}, kFilterHc4Ratio) {}
     UnboundedTensionMinors(const UnboundedTensionMinors&) = delete;  // hc4_ points into r3_'s tape
     bool contract(Box& b) const {
         thread_local expr::Workspace w;  // one per thread: shared by copies of the filter
@@ -234,13 +237,39 @@ std::optional<std::vector<solve::Solution>> DgpProblem::lift_until(const std::ve
     return solve::merge_duplicate_roots(std::move(*r1), [&](const Box& b) { return krawczyk.proves_unique(b, w); });
 }
 
+// The point reported for a solution: its own, except where an uncertain box's tension is
+// unbounded (no cap, a pose the tension filter cannot bound, near a singular one), whose
+// midpoint is +inf. There the least-squares tensions at the box's pose (tension_recovery.hpp),
+// clamped into the enclosure, stand for it: a finite point whose residual says how far it is
+// from an equilibrium. With a slack cable (or when the recovery is not finite) the enclosure's
+// lower bound does.
+std::vector<double> DgpProblem::representative_point(const solve::Solution& s, int slack) const {
+    std::vector<double> point = s.point;
+    bool unbounded = false;
+    for (int i = 9; i < 12; ++i) unbounded = unbounded || !std::isfinite(point[i]);
+    if (!unbounded) return point;
+    std::array<double, 3> tau{};
+    const bool recovered = slack < 0 && [&] {
+        tau = recover_tensions(robot_, point.data());
+        return std::isfinite(tau[0]) && std::isfinite(tau[1]) && std::isfinite(tau[2]);
+    }();
+    for (int i = 9; i < 12; ++i) {
+        if (std::isfinite(point[i])) continue;
+        const Interval& e = s.enclosure[i];
+        point[i] = recovered ? std::clamp(tau[i - 9], e.lo(), e.hi()) : e.lo();
+    }
+    return point;
+}
+
 std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) const {
     if (s.point.size() != kUnknowns) throw std::logic_error("DgpProblem::report needs an R1 solution (see lift)");
     const interval::ScopedFpState fp;
     ReportedSolution r;
     r.status = s.status;
+    const int slack = spec_.slack_cable;
+    const std::vector<double> point = representative_point(s, slack);
     for (int i = 0; i < 3; ++i) {
-        const Vec3 p = frame_.to_input(Vec3(s.point[3 * i], s.point[3 * i + 1], s.point[3 * i + 2]));
+        const Vec3 p = frame_.to_input(Vec3(point[3 * i], point[3 * i + 1], point[3 * i + 2]));
         const auto e = frame_.box_to_input({s.enclosure[3 * i], s.enclosure[3 * i + 1], s.enclosure[3 * i + 2]});
         for (int k = 0; k < 3; ++k) {
             r.point[3 * i + k] = p(k);
@@ -248,14 +277,13 @@ std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) con
         }
     }
     const double Q = robot_.load_newtons;  // canonical tensions are in units of |load|
-    const int slack = spec_.slack_cable;
     for (int i = 9; i < 12; ++i) {
         if (i == 9 + slack) {  // the slack variable s_j (m^2), the same in both frames
-            r.point[i] = s.point[i];
+            r.point[i] = point[i];
             r.enclosure[i] = s.enclosure[i];
             continue;
         }
-        r.point[i] = s.point[i] * Q;
+        r.point[i] = point[i] * Q;
         r.enclosure[i] = {interval::tight_mul(s.enclosure[i].lo(), Q).lo(), interval::tight_mul(s.enclosure[i].hi(), Q).hi()};
     }
     if (r.status == solve::SolutionStatus::Certified) {
@@ -273,9 +301,9 @@ std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) con
     }
     r.width = 0.0;
     for (const Interval& e : r.enclosure) r.width = std::max(r.width, e.width());
-    const auto f = r1_residuals(robot_, s.point.data(), slack);
+    const auto f = r1_residuals(robot_, point.data(), slack);
     r.residual = 0.0;
-    for (double v : f) r.residual = std::max(r.residual, std::fabs(v));
+    for (double v : f) r.residual = std::isnan(v) ? std::numeric_limits<double>::infinity() : std::max(r.residual, std::fabs(v));
 
     const std::string slack_name = "slack" + std::to_string(slack + 1);
     for (int i = 0; i < kUnknowns; ++i) {
@@ -293,7 +321,7 @@ std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) con
     // platform's orientation and G (input frame).
     // An uncertain box may hold several equilibria or none: its stability is undecided.
     if (r.status == solve::SolutionStatus::Certified) {
-        const StabilityAnalysis st = analyse_stability(robot_, s.point.data(), slack);
+        const StabilityAnalysis st = analyse_stability(robot_, point.data(), slack);
         r.stability = st.status;
         for (int k = 0; k < 4; ++k) r.eigenvalues[k] = st.eigenvalues[k] * Q;  // to N/m (NaN stays NaN)
     } else {
@@ -304,8 +332,8 @@ std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) con
     for (int i = 0; i < 3; ++i) b[i] = Vec3(r.point[3 * i], r.point[3 * i + 1], r.point[3 * i + 2]);
     const Vec3 rpy = roll_pitch_yaw(platform_rotation(spec_.instance.robot.platform, b)) * kDegreesPerRadian;
     for (int k = 0; k < 3; ++k) r.roll_pitch_yaw_deg[k] = rpy(k);
-    const Vec3 g = robot_.center_of_mass(Vec3(s.point[0], s.point[1], s.point[2]), Vec3(s.point[3], s.point[4], s.point[5]),
-                                         Vec3(s.point[6], s.point[7], s.point[8]));
+    const Vec3 g = robot_.center_of_mass(Vec3(point[0], point[1], point[2]), Vec3(point[3], point[4], point[5]),
+                                         Vec3(point[6], point[7], point[8]));
     r.center_of_mass = frame_.to_input(g);
     if (slack >= 0) {  // the slot back to a tension of 0, and the margin in metres
         const Vec3& A = spec_.instance.robot.base[slack];

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "cdpr/model/filter_hc4_ratio.hpp"
 #include "cdpr/model/formulation_r1.hpp"
 #include "cdpr/model/tension_filter.hpp"
 
@@ -55,7 +56,7 @@ Interval homogeneous(const Box& b, int i) {
 HomogeneousNewton::HomogeneousNewton(const CanonicalRobot& robot, const Box& pose)
     : robot_(robot),
       r1h_(build_r1h(robot, with_unit_w(pose))),
-      hc4_(r1h_.tape, hc4_equations(), solve::kFilterHc4Ratio),
+      hc4_(r1h_.tape, hc4_equations(), kFilterHc4Ratio),
       newton_(r1h_.tape),
       id_(next_id.fetch_add(1)) {
     for (int i = 0; i < 9; ++i) {

@@ -1,5 +1,6 @@
 #include "cdpr/model/pose_filter.hpp"
 
+#include "cdpr/model/filter_hc4_ratio.hpp"
 #include "cdpr/model/formulation_r1.hpp"
 #include "cdpr/model/tension_filter.hpp"
 #include "cdpr/solve/hc4_contractor.hpp"
@@ -13,7 +14,7 @@ struct PoseBoxFilter::Equilibrium {
     solve::System r1;
     solve::Hc4Contractor hc4;  // points into r1's tape: this struct never moves (held by a shared_ptr)
     Equilibrium(const CanonicalRobot& robot, const Box& domain)
-        : r1(build_r1(robot, domain)), hc4(r1.tape, {6, 7, 8, 9, 10, 11}, solve::kFilterHc4Ratio) {}
+        : r1(build_r1(robot, domain)), hc4(r1.tape, {6, 7, 8, 9, 10, 11}, kFilterHc4Ratio) {}
 };
 
 PoseBoxFilter::PoseBoxFilter(const CanonicalRobot& robot, const std::array<Interval, 3>& tension_range, PoseFilter kind)

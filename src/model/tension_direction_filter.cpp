@@ -5,6 +5,7 @@
 #include "cdpr/expr/expr.hpp"
 #include "cdpr/expr/graph.hpp"
 #include "cdpr/expr/tape.hpp"
+#include "cdpr/model/filter_hc4_ratio.hpp"
 #include "cdpr/solve/hc4_contractor.hpp"
 #include "pose_terms.hpp"
 
@@ -51,7 +52,7 @@ struct TensionDirectionFilter::Tape {
     expr::Tape tape;
     solve::Hc4Contractor hc4;  // points into `tape`: this struct never moves (held by a shared_ptr)
     explicit Tape(const CanonicalRobot& robot)
-        : tape(direction_tape(robot)), hc4(tape, {0, 1, 2, 3, 4, 5, 6}, solve::kFilterHc4Ratio) {}
+        : tape(direction_tape(robot)), hc4(tape, {0, 1, 2, 3, 4, 5, 6}, kFilterHc4Ratio) {}
 };
 
 TensionDirectionFilter::TensionDirectionFilter(const CanonicalRobot& robot) : tape_(std::make_shared<const Tape>(robot)) {}

@@ -2,12 +2,17 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 namespace cdpr::solve {
 
 double max_residual(const expr::Tape& tape, const std::vector<double>& x, expr::Workspace& w) {
     double r = 0.0;
-    for (int e = 0; e < tape.num_vars(); ++e) r = std::max(r, std::fabs(tape.eval(e, x.data(), w)));
+    for (int e = 0; e < tape.num_vars(); ++e) {
+        const double f = std::fabs(tape.eval(e, x.data(), w));
+        if (std::isnan(f)) return std::numeric_limits<double>::infinity();  // std::max would drop it
+        r = std::max(r, f);
+    }
     return r;
 }
 

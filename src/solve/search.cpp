@@ -46,6 +46,12 @@ bool Search::worth_splitting(const Box& box, std::size_t k) const {
     return v.width() >= options_.epsilon && v.width() > 0x1p-48 * v.mag() && box.splittable(k);
 }
 
+bool Search::is_small(const Box& box) const {
+    for (std::size_t i = 0; i < box.size(); ++i)
+        if (worth_splitting(box, i)) return false;
+    return true;
+}
+
 // The loose outer fixpoint: filter, HC4, Newton, repeated while the box shrinks below
 // fixpoint_ratio of its size. False when the box holds no solution.
 bool Search::contract(Box& box, SearchStats& stats, bool& unique) {
@@ -132,9 +138,7 @@ Search::Fate Search::process(Box& box, SolutionSet& found, SearchStats& stats) {
     }
     // Every variable below epsilon or at the resolution of doubles (epsilon below a few ulps of
     // the coordinates): the box is as small as it gets, a solution (certified or uncertain).
-    bool small = true;
-    for (std::size_t i = 0; i < box.size() && small; ++i) small = !worth_splitting(box, i);
-    if (small) {
+    if (is_small(box)) {
         // HC4 can shrink a box around a regular root to a few ulps, too thin for K(X) ⊂ int X to
         // show; try the test on slightly inflated copies (epsilon-inflation) before giving up.
         for (const double scale : {1e-9, 1e-6, 1e-3}) {
@@ -166,11 +170,9 @@ Search::Fate Search::process(Box& box, SolutionSet& found, SearchStats& stats) {
             ++stats.discarded;
             return Fate::Discarded;
         }
-        // As small as it gets now (the same test as above: an unbounded tension's width is
-        // infinite, so max_width() would never say so): a solution, not a box to split.
-        bool now_small = true;
-        for (std::size_t i = 0; i < box.size() && now_small; ++i) now_small = !worth_splitting(box, i);
-        if (now_small) return process(box, found, stats);
+        // As small as it gets now (not max_width() < epsilon: an unbounded tension's width is
+        // infinite): a solution, not a box to split.
+        if (is_small(box)) return process(box, found, stats);
     }
     return Fate::Split;
 }

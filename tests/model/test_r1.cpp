@@ -140,3 +140,38 @@ TEST_CASE("Example 1 in a rotated and translated base frame gives the same equil
     }
     for (const auto& s : sols) CHECK(s.status == solve::SolutionStatus::Certified);
 }
+
+TEST_CASE("an uncertain box of unbounded tensions is reported at finite tensions with an honest residual", "[model]") {
+    // Such a box (no cap, a pose near a singular one the tension filter cannot bound) has the
+    // midpoint +inf in each tension. Made here from Example 2's certified solutions, uncapped: at
+    // an exact equilibrium pose the reported tensions must be the equilibrium's, with a residual
+    // near 0; at a pose moved off it, the residual must show it (it was taken with NaN terms
+    // dropped, i.e. from the geometric equations alone).
+    auto spec = test::paper_example(2);
+    spec.tension_max.reset();
+    const model::DgpProblem p(spec);
+    solve::SerialDriver driver(p.system(), {});
+    const auto r = driver.run();
+    REQUIRE(r.complete());
+    REQUIRE(r.solutions.size() == 5);
+    const double inf = std::numeric_limits<double>::infinity();
+    for (const solve::Solution& certified : r.solutions) {
+        const auto exact = p.report(certified);
+        REQUIRE(exact);
+        solve::Solution s = certified;
+        s.status = solve::SolutionStatus::Uncertain;
+        for (int i = 9; i < 12; ++i) {
+            s.point[i] = inf;
+            s.enclosure[i] = s.unique_region[i] = interval::Interval(0.0, inf);
+        }
+        const auto rep = p.report(s);
+        REQUIRE(rep);
+        for (int i = 9; i < 12; ++i) CHECK(rep->point[i] == Approx(exact->point[i]).epsilon(1e-9));
+        CHECK(rep->residual < 1e-9);
+        s.point[0] += 0.01;  // off the equilibrium: the length of cable 1 and the balance fail
+        const auto off = p.report(s);
+        REQUIRE(off);
+        for (int i = 9; i < 12; ++i) CHECK(std::isfinite(off->point[i]));
+        CHECK(off->residual > 1e-3);
+    }
+}

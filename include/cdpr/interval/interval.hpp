@@ -4,7 +4,8 @@
 // every intersection, but +, -, * and / of two intervals, sqr and sqrt also give an empty result
 // (not always the canonical one) for an empty operand, tested only on paths an empty operand
 // takes anyway (checked, with unbounded operands, by the IEEE 1788 vectors: test_itf1788.cpp).
-// A bound may become infinite only by overflow; products then follow 0 * inf = 0. Division of a
+// A bound is infinite where the user's domain is unbounded (a tension without a cap starts as
+// [0, +inf]) or by overflow; products then follow 0 * inf = 0. Division of a
 // non-empty interval by one that contains 0 gives the whole line here (see extended_division.hpp
 // for the two-piece result Newton-type contractors use).
 #include <algorithm>
@@ -87,7 +88,7 @@ inline Interval operator-(const Interval& a, const Interval& b) {
     return detail::add_bounds(a.lo() - b.hi(), a.hi() - b.lo());
 }
 namespace detail {
-// 0 * inf is 0 in interval arithmetic (a bound can be infinite after an overflow).
+// 0 * inf is 0 in interval arithmetic (a bound is infinite in an unbounded domain or after an overflow).
 inline double times(double x, double y) {
     const double p = x * y;
     return p == p ? p : 0.0;

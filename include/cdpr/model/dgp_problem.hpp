@@ -114,6 +114,8 @@ public:
     std::optional<ReportedSolution> report(const solve::Solution& s) const;
 
 private:
+    std::vector<double> representative_point(const solve::Solution& s, int slack) const;
+
     ProblemSpec spec_;
     CanonicalFrame frame_;
     CanonicalRobot robot_;

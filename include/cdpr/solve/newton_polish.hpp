@@ -12,7 +12,8 @@ namespace cdpr::solve {
 double newton_polish(const expr::Tape& tape, const interval::Box& region, std::vector<double>& x,
                      expr::Workspace& w, int max_iterations = 12);
 
-// max |f_e(x)| over the square system (the first num_vars equations).
+// max |f_e(x)| over the square system (the first num_vars equations); +inf where some f_e(x) is
+// not a number (an infinite coordinate, an undefined operation).
 double max_residual(const expr::Tape& tape, const std::vector<double>& x, expr::Workspace& w);
 
 }  // namespace cdpr::solve

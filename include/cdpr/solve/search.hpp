@@ -39,6 +39,7 @@ private:
     Solution certify(const interval::Box& box, SearchStats& stats);
     double size_of(const interval::Box& box) const;
     bool worth_splitting(const interval::Box& box, std::size_t k) const;
+    bool is_small(const interval::Box& box) const;  // no variable is worth splitting
 
     const System* system_;
     SearchOptions options_;
