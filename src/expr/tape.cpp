@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include "cdpr/expr/derivative.hpp"
 #include "cdpr/expr/slope.hpp"
@@ -103,11 +105,18 @@ Tape::Tape(const Graph& graph, const std::vector<Expr>& equations, int num_vars)
         for (int i = 0; i < num_nodes(); ++i)
             if (in_cone[i]) out.push_back(i);
     };
+    // Each cone holds its variables first, then its constants, then its operations
+    // (leaves_first): forward() and revise() handle the leaves, nearly half of a cone, in loops
+    // of their own instead of the opcode switch.
     for (int e = 0; e < m; ++e) {
         std::fill(in_cone.begin(), in_cone.end(), 0);
         in_cone[roots_[e]] = 1;
-        cone_begin_.push_back(static_cast<int>(cone_.size()));
+        const int begin = static_cast<int>(cone_.size());
+        cone_begin_.push_back(begin);
         close_cone(cone_);
+        const auto [consts, ops] = leaves_first(cone_, begin);
+        cone_consts_.push_back(consts);
+        cone_ops_.push_back(ops);
     }
     cone_begin_.push_back(static_cast<int>(cone_.size()));
     // The unions the solver's passes use: of all equations, and of the square system's rows.
@@ -118,9 +127,19 @@ Tape::Tape(const Graph& graph, const std::vector<Expr>& equations, int num_vars)
     }
 }
 
+// Reorders nodes[begin ..] as its variables, its constants, then its operations, each group in
+// slot order (still topological: leaves have no children); returns where the constants and
+// the operations begin.
+std::pair<int, int> Tape::leaves_first(std::vector<int>& nodes, int begin) const {
+    const auto first = nodes.begin() + begin;
+    const auto consts = std::stable_partition(first, nodes.end(), [&](int i) { return op_[i] == Op::Var; });
+    const auto ops = std::stable_partition(consts, nodes.end(), [&](int i) { return op_[i] == Op::Const; });
+    return {static_cast<int>(consts - nodes.begin()), static_cast<int>(ops - nodes.begin())};
+}
+
 // The nodes of the cones of equations [0, rows) for a pass (Eval: the equations; Jacobian: with
-// their derivatives; Slopes: the equations at the centre with their slopes), in slot order.
-std::vector<int> Tape::make_union(Pass pass, int rows) const {
+// their derivatives; Slopes: the equations at the centre with their slopes), leaves first.
+Tape::NodeList Tape::make_union(Pass pass, int rows) const {
     const int n = num_vars_;
     const std::vector<int>& first = pass == Pass::Slopes ? centre_roots_ : roots_;
     const std::vector<int>* per_var = pass == Pass::Eval ? nullptr : pass == Pass::Jacobian ? &jac_roots_ : &slope_roots_;
@@ -136,19 +155,21 @@ std::vector<int> Tape::make_union(Pass pass, int rows) const {
         in[a_[i]] = 1;
         if (b_[i] >= 0) in[b_[i]] = 1;
     }
-    std::vector<int> out;
+    NodeList out;
     for (int i = 0; i < num_nodes(); ++i)
-        if (in[i]) out.push_back(i);
+        if (in[i]) out.nodes.push_back(i);
+    std::tie(out.consts, out.ops) = leaves_first(out.nodes, 0);
     return out;
 }
 
 template <class T, class Input>
 Tape::Forward Tape::forward_union(Pass pass, int rows, const Input& x, T* v) const {
     const RowUnion& u = unions_[static_cast<int>(pass)];
-    const std::vector<int>* nodes = rows == num_equations() ? &u.all : rows == std::min(num_vars_, num_equations()) ? &u.square : nullptr;
-    if (nodes) return forward(nodes->data(), nodes->data() + nodes->size(), x, v);
-    const std::vector<int> other = make_union(pass, rows);  // a count the solver does not use
-    return forward(other.data(), other.data() + other.size(), x, v);
+    const NodeList* nodes = rows == num_equations() ? &u.all : rows == std::min(num_vars_, num_equations()) ? &u.square : nullptr;
+    const NodeList other = nodes ? NodeList{} : make_union(pass, rows);  // a count the solver does not use
+    const NodeList& list = nodes ? *nodes : other;
+    const int* p = list.nodes.data();
+    return forward(p, p + list.consts, p + list.ops, p + list.nodes.size(), x, v);
 }
 
 void Tape::prepare(Workspace& w) const {
@@ -265,9 +286,18 @@ CDPR_SIMD_CLONES Tape::Forward Tape::forward(const int* first, const int* last, 
     return Forward::Ok;
 }
 
+// A list ordered by leaves_first(): its leaves in loops of their own, then the operations.
+template <class T, class Input>
+Tape::Forward Tape::forward(const int* vars, const int* consts, const int* ops, const int* last, const Input& x, T* v) const {
+    for (const int* p = vars; p != consts; ++p) v[*p] = x[a_[*p]];
+    for (const int* p = consts; p != ops; ++p) v[*p] = constant_of(T{}, const_[*p], const_mid_[*p]);
+    return forward(ops, last, x, v);
+}
+
 template <class T, class Input>
 Tape::Forward Tape::forward(int e, const Input& x, T* v) const {
-    return forward(cone_.data() + cone_begin_[e], cone_.data() + cone_begin_[e + 1], x, v);
+    const int* c = cone_.data();
+    return forward(c + cone_begin_[e], c + cone_consts_[e], c + cone_ops_[e], c + cone_begin_[e + 1], x, v);
 }
 
 // Node values do not depend on which cone they are computed in, so on Ok every root holds what
@@ -324,20 +354,18 @@ CDPR_SIMD_CLONES bool Tape::revise(int e, Box& box, Workspace& w) const {
         if (v[c].lo() != before.lo() || v[c].hi() != before.hi()) narrowed[c] = 1;
     };
     const int first = cone_begin_[e];
-    for (int k = cone_begin_[e + 1] - 1; k >= first; --k) {
+    for (int k = cone_begin_[e + 1] - 1; k >= cone_ops_[e]; --k) {
         const int i = cone_[k];
         const Op op = op_[i];
         if (!narrowed[i] && op != Op::Sqrt) continue;
         narrowed[i] = 0;
         const int a = a_[i], b = b_[i];
-        const Interval va = op == Op::Var || op == Op::Const ? Interval(0.0) : v[a];
+        const Interval va = v[a];
         const Interval vb = b >= 0 ? v[b] : Interval(0.0);
         bool ok = true;
         switch (op) {
             case Op::Var:
-                box[a] = v[i];
-                break;
-            case Op::Const: break;
+            case Op::Const: break;  // not in this range: the leaves come after the loop
             case Op::Add: ok = interval::project_add(v[i], v[a], v[b]); break;
             case Op::Sub: ok = interval::project_sub(v[i], v[a], v[b]); break;
             case Op::Mul: ok = interval::project_mul(v[i], v[a], v[b]); break;
@@ -352,10 +380,15 @@ CDPR_SIMD_CLONES bool Tape::revise(int e, Box& box, Workspace& w) const {
             for (--k; k >= first; --k) narrowed[cone_[k]] = 0;  // leave the flags clear for the next call
             return false;
         }
-        if (op == Op::Var || op == Op::Const) continue;
         mark(a, va);
         if (b >= 0) mark(b, vb);
     }
+    for (int k = cone_begin_[e]; k < cone_consts_[e]; ++k) {  // the variables a projection narrowed
+        const int i = cone_[k];
+        if (narrowed[i]) box[a_[i]] = v[i];
+        narrowed[i] = 0;
+    }
+    for (int k = cone_consts_[e]; k < cone_ops_[e]; ++k) narrowed[cone_[k]] = 0;
     return true;
 }
 

@@ -1,12 +1,14 @@
 #pragma once
 // A flat, compiled form of a set of equations f_e(x) = 0 built in a Graph: arrays of opcodes and
-// child slots in topological order, one slot per node, and for each equation the sorted list of
-// the nodes it depends on (its cone). Every evaluation is a loop over those arrays with a switch
-// on the opcode: no allocation (scratch space lives in a Workspace the caller owns) and no
-// virtual call. One tape gives point and interval evaluation, HC4-revise (forward-backward
-// projection of one equation onto a box), and the Jacobian: by reverse-mode differentiation at a
-// point, and over a box from symbolic derivatives that live on the tape too.
+// child slots in topological order, one slot per node, and for each equation the list of the
+// nodes it depends on (its cone: its leaves, then its operations in topological order). Every
+// evaluation is a loop over those arrays (over the operations with a switch on the opcode): no
+// allocation (scratch space lives in a Workspace the caller owns) and no virtual call. One tape
+// gives point and interval evaluation, HC4-revise (forward-backward projection of one equation
+// onto a box), and the Jacobian: by reverse-mode differentiation at a point, and over a box from
+// symbolic derivatives that live on the tape too.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "cdpr/expr/expr.hpp"
@@ -69,6 +71,8 @@ private:
     template <class T, class Input>
     Forward forward(const int* first, const int* last, const Input& x, T* v) const;
     template <class T, class Input>
+    Forward forward(const int* vars, const int* consts, const int* ops, const int* last, const Input& x, T* v) const;
+    template <class T, class Input>
     Forward forward(int e, const Input& x, T* v) const;
     // One forward pass over the union of the cones of equations [0, rows): each node once.
     template <class T, class Input>
@@ -82,22 +86,31 @@ private:
     std::vector<double> scalar_;     // c of AddC and MulC
     std::vector<int> roots_;
     std::vector<int> cone_begin_;    // cone of e: cone_[cone_begin_[e] .. cone_begin_[e+1])
+    std::vector<int> cone_consts_;   // where its variables end and its constants begin
+    std::vector<int> cone_ops_;      // where its constants end and its operations begin
     std::vector<int> cone_;
     // d f_e / d x_j at jac_roots_[e * num_vars + j] (-1: identically 0); the slope of f_e in x_j
     // at slope_roots_[e * num_vars + j] (-1: identically 0) and f_e at the centre at
     // centre_roots_[e].
     std::vector<int> jac_roots_;
     std::vector<int> slope_roots_, centre_roots_;
-    // The nodes one pass over equations [0, rows) evaluates, in slot order, kept for the two
+    // The nodes one pass over equations [0, rows) evaluates (leaves first), kept for the two
     // counts the solver uses (all equations, the square system's num_vars); any other is made on
     // demand. One list per kept count rather than per prefix: the tape is most of a problem's
     // memory, and a batch holds one problem per instance.
     enum class Pass { Eval, Jacobian, Slopes };
+    // Nodes ordered by leaves_first(): variables [0, consts), constants [consts, ops), then
+    // the operations.
+    struct NodeList {
+        std::vector<int> nodes;
+        int consts = 0, ops = 0;
+    };
     struct RowUnion {
-        std::vector<int> all, square;
+        NodeList all, square;
     };
     RowUnion unions_[3];
-    std::vector<int> make_union(Pass pass, int rows) const;
+    NodeList make_union(Pass pass, int rows) const;
+    std::pair<int, int> leaves_first(std::vector<int>& nodes, int begin) const;
     template <class T, class Input>
     Forward forward_union(Pass pass, int rows, const Input& x, T* v) const;
 };
