@@ -3,7 +3,9 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
+#include "cdpr/solve/newton_polish.hpp"
 #include "cdpr/solve/search.hpp"
 #include "cdpr/solve/serial_driver.hpp"
 #include "cdpr/solve/volume_share.hpp"
@@ -215,4 +217,16 @@ TEST_CASE("the search ends for any epsilon > 0, at the resolution of doubles", "
         CHECK(sol.status == solve::SolutionStatus::Uncertain);
         CHECK(sol.enclosure.contains(std::vector<double>{0.0, 0.0}));
     }
+}
+
+TEST_CASE("max_residual is infinite where an equation is not a number, not the others' maximum", "[solve]") {
+    // At (+inf, 0), y - 1/2 is -1/2 and x y is inf * 0 = NaN: std::max(r, NaN) keeps r, which
+    // would report 1/2.
+    const solve::System s =
+        two_unknowns(2.0, [](auto x, auto y) { return std::vector<expr::Expr>{y - 0.5, x * y}; });
+    expr::Workspace w;
+    s.tape.prepare(w);
+    CHECK(solve::max_residual(s.tape, {1.0, 0.5}, w) == Approx(0.5));
+    CHECK(std::isinf(solve::max_residual(s.tape, {std::numeric_limits<double>::infinity(), 0.0}, w)));
+    CHECK(std::isinf(solve::max_residual(s.tape, {std::nan(""), 0.0}, w)));
 }
