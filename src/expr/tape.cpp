@@ -94,7 +94,8 @@ Tape::Tape(const Graph& graph, const std::vector<Expr>& equations, int num_vars)
     for (const int id : slope_ids) slope_roots_.push_back(id >= 0 ? slot[id] : -1);
     for (const int id : centre_ids) centre_roots_.push_back(slot[id]);
 
-    // Cones: the nodes a set of roots needs, ascending (children have smaller slots).
+    // Cones: the nodes a set of roots needs, collected in slot order (children have smaller
+    // slots), then reordered leaves first (below).
     std::vector<char> in_cone(num_nodes(), 0);
     auto close_cone = [&](std::vector<int>& out) {
         for (int i = num_nodes() - 1; i >= 0; --i) {
@@ -256,9 +257,9 @@ struct BoxAndCentre {
 };
 }  // namespace
 
-// Evaluates the cone of equation e into v. Unbounded: a division by an interval holding 0 (the
-// equation gives no information on this box); Undefined: sqrt of negative numbers only (the
-// equation cannot hold on this box).
+// Evaluates the nodes [first, last) into v, in order (their children evaluated before them).
+// Unbounded: a division by an interval holding 0 (the equation gives no information on this
+// box); Undefined: sqrt of negative numbers only (the equation cannot hold on this box).
 template <class T, class Input>
 CDPR_SIMD_CLONES Tape::Forward Tape::forward(const int* first, const int* last, const Input& x, T* v) const {
     for (const int* p = first; p != last; ++p) {
@@ -393,7 +394,8 @@ CDPR_SIMD_CLONES bool Tape::revise(int e, Box& box, Workspace& w) const {
 }
 
 namespace {
-// Reverse sweep of one cone: adj holds d root / d node on exit for every cone node.
+// Reverse sweep of one cone: adj holds d root / d node on exit for every cone node. The root
+// is the cone's last node (the highest slot among its operations, or a one-node cone).
 template <class T>
 void reverse(const std::vector<Op>& op, const std::vector<int>& a, const std::vector<int>& b,
              const std::vector<double>& scalar, const int* first, const int* last, const T* v, T* adj) {

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "cdpr/model/formulation_r1.hpp"
@@ -168,6 +170,15 @@ TEST_CASE("an uncertain box of unbounded tensions is reported at finite tensions
         REQUIRE(rep);
         for (int i = 9; i < 12; ++i) CHECK(rep->point[i] == Approx(exact->point[i]).epsilon(1e-9));
         CHECK(rep->residual < 1e-9);
+        solve::Solution one = certified;  // tau2 alone unbounded: tau1 and tau3 keep their values
+        one.status = solve::SolutionStatus::Uncertain;
+        one.point[10] = inf;
+        one.enclosure[10] = interval::Interval(0.0, inf);
+        const auto mixed = p.report(one);
+        REQUIRE(mixed);
+        CHECK(mixed->point[9] == exact->point[9]);
+        CHECK(mixed->point[10] == Approx(exact->point[10]).epsilon(1e-9));
+        CHECK(mixed->point[11] == exact->point[11]);
         s.point[0] += 0.01;  // off the equilibrium: the length of cable 1 and the balance fail
         const auto off = p.report(s);
         REQUIRE(off);

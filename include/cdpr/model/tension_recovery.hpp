@@ -10,7 +10,8 @@
 
 namespace cdpr::model {
 
-// `pose`: x1, y1, z1, ..., z3 in the canonical frame. Returns tau1, tau2, tau3 (N).
+// `pose`: x1, y1, z1, ..., z3 in the canonical frame. Returns tau1, tau2, tau3 in its units
+// (of |load|: the canonical load is 1).
 std::array<double, 3> recover_tensions(const CanonicalRobot& robot, const double* pose);
 
 }  // namespace cdpr::model
