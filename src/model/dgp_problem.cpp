@@ -22,6 +22,7 @@
 #include "cdpr/model/tension_recovery.hpp"
 #include "cdpr/solve/hc4_contractor.hpp"
 #include "cdpr/solve/krawczyk.hpp"
+#include "cdpr/solve/newton_polish.hpp"
 #include "cdpr/solve/solution_set.hpp"
 
 namespace cdpr::model {
@@ -248,11 +249,8 @@ std::vector<double> DgpProblem::representative_point(const solve::Solution& s, i
     bool unbounded = false;
     for (int i = 9; i < 12; ++i) unbounded = unbounded || !std::isfinite(point[i]);
     if (!unbounded) return point;
-    std::array<double, 3> tau{};
-    const bool recovered = slack < 0 && [&] {
-        tau = recover_tensions(robot_, point.data());
-        return std::isfinite(tau[0]) && std::isfinite(tau[1]) && std::isfinite(tau[2]);
-    }();
+    const std::array<double, 3> tau = slack < 0 ? recover_tensions(robot_, point.data()) : std::array<double, 3>{};
+    const bool recovered = slack < 0 && std::isfinite(tau[0]) && std::isfinite(tau[1]) && std::isfinite(tau[2]);
     for (int i = 9; i < 12; ++i) {
         if (std::isfinite(point[i])) continue;
         const Interval& e = s.enclosure[i];
@@ -302,8 +300,7 @@ std::optional<ReportedSolution> DgpProblem::report(const solve::Solution& s) con
     r.width = 0.0;
     for (const Interval& e : r.enclosure) r.width = std::max(r.width, e.width());
     const auto f = r1_residuals(robot_, point.data(), slack);
-    r.residual = 0.0;
-    for (double v : f) r.residual = std::isnan(v) ? std::numeric_limits<double>::infinity() : std::max(r.residual, std::fabs(v));
+    r.residual = solve::max_magnitude(f.data(), f.size());
 
     const std::string slack_name = "slack" + std::to_string(slack + 1);
     for (int i = 0; i < kUnknowns; ++i) {

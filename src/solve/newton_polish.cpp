@@ -2,18 +2,13 @@
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <limits>
 
 namespace cdpr::solve {
 
 double max_residual(const expr::Tape& tape, const std::vector<double>& x, expr::Workspace& w) {
-    double r = 0.0;
-    for (int e = 0; e < tape.num_vars(); ++e) {
-        const double f = std::fabs(tape.eval(e, x.data(), w));
-        if (std::isnan(f)) return std::numeric_limits<double>::infinity();  // std::max would drop it
-        r = std::max(r, f);
-    }
-    return r;
+    std::vector<double> f(static_cast<std::size_t>(tape.num_vars()));
+    for (int e = 0; e < tape.num_vars(); ++e) f[e] = tape.eval(e, x.data(), w);
+    return max_magnitude(f.data(), f.size());
 }
 
 double newton_polish(const expr::Tape& tape, const interval::Box& region, std::vector<double>& x,
