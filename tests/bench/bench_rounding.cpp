@@ -6,10 +6,15 @@
 // are printed, so nothing is optimised away. Rules compared:
 //   project    : cdpr::interval::down/up (rounding.hpp): r -/+ (|r|*2^-51 + 2^-1022)
 //   nextafter  : std::nextafter(r, -inf) / std::nextafter(r, +inf) on each bound
-// both through the same local Interval-like type (the formulas of interval.hpp), plus the
+//   upward     : the processor's rounding mode set to upward once per run (as a search would set
+//                it once), each lower bound computed by negation, -((-a) - b) and -max((-a) b);
+//                this file is compiled with -frounding-math so that GCC keeps the negations
+//   none       : no widening at all (unsound, round to nearest): the floor any rule's cost is
+//                measured against
+// all through the same local Interval-like type (the formulas of interval.hpp), plus the
 // project's own cdpr::interval::Interval as a check that the local copy is representative.
 // Prints the median of 7 repeats (the rules interleaved within each repeat), ns per
-// multiply-add, the ratio nextafter / project, and (untimed) how much wider the project rule's
+// multiply-add, the ratios to the project rule, and (untimed) how much wider the project rule's
 // enclosures of p(x) are than nextafter's.
 //
 // Usage: bench_rounding [multiply-adds]
@@ -17,6 +22,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cfenv>
 #include <cstdlib>
 #include <limits>
 #include <random>
@@ -35,6 +41,11 @@ struct NextafterRule {
     static double down(double r) { return std::nextafter(r, -std::numeric_limits<double>::infinity()); }
     static double up(double r) { return std::nextafter(r, std::numeric_limits<double>::infinity()); }
 };
+struct NoRule {  // unsound: the cost of the operations alone
+    static double down(double r) { return r; }
+    static double up(double r) { return r; }
+};
+struct UpwardRule {};  // its own operations below; needs FE_UPWARD (UpwardMode)
 
 // The operations of interval.hpp with the widening rule as a parameter.
 template <class Rule>
@@ -52,6 +63,25 @@ inline Iv<Rule> operator*(Iv<Rule> a, Iv<Rule> b) {
     return {Rule::down(std::min(std::min(p1, p2), std::min(p3, p4))),
             Rule::up(std::max(std::max(p1, p2), std::max(p3, p4)))};
 }
+
+// Upward rounding: an upper bound is the rounded result, a lower bound the negated upper bound
+// of the negated operation. Branch-free like the rules above (eight products, not four).
+inline Iv<UpwardRule> operator+(Iv<UpwardRule> a, Iv<UpwardRule> b) {
+    return {-((-a.lo) - b.lo), a.hi + b.hi};
+}
+inline Iv<UpwardRule> operator*(Iv<UpwardRule> a, Iv<UpwardRule> b) {
+    const double na = -a.lo, nb = -a.hi;
+    const double lo = std::max(std::max(na * b.lo, na * b.hi), std::max(nb * b.lo, nb * b.hi));
+    const double hi = std::max(std::max(a.lo * b.lo, a.lo * b.hi), std::max(a.hi * b.lo, a.hi * b.hi));
+    return {-lo, hi};
+}
+
+// The rounding mode upward for a scope, as a search would set it once at its entry.
+struct UpwardMode {
+    int saved = std::fegetround();
+    UpwardMode() { std::fesetround(FE_UPWARD); }
+    ~UpwardMode() { std::fesetround(saved); }
+};
 
 struct Workload {
     std::vector<double> lo, hi;  // boxes (one variable each)
@@ -144,14 +174,20 @@ int main(int argc, char** argv) {
     // Warm-up (page faults, frequency ramp).
     Sums warm = run_local<ProjectRule>(w, evaluations / 10 + 1);
 
-    std::vector<double> t_project, t_next, t_core;
-    Sums s_project, s_next, s_core;
+    std::vector<double> t_project, t_next, t_upward, t_none, t_core;
+    Sums s_project, s_next, s_upward, s_none, s_core;
     for (int r = 0; r < kRepeats; ++r) {
         t_project.push_back(time_ns([&] { return run_local<ProjectRule>(w, evaluations); }, s_project));
         t_next.push_back(time_ns([&] { return run_local<NextafterRule>(w, evaluations); }, s_next));
+        t_upward.push_back(time_ns([&] {
+            const UpwardMode mode;
+            return run_local<UpwardRule>(w, evaluations);
+        }, s_upward));
+        t_none.push_back(time_ns([&] { return run_local<NoRule>(w, evaluations); }, s_none));
         t_core.push_back(time_ns([&] { return run_core(w, evaluations); }, s_core));
     }
     const double project = median(t_project) / ops, next = median(t_next) / ops,
+                 upward = median(t_upward) / ops, none = median(t_none) / ops,
                  core = median(t_core) / ops;
 
     std::printf("bench_rounding: %.0f interval multiply-adds per run ((c2*x+c1)*x+c0 over %zu boxes), "
@@ -159,8 +195,11 @@ int main(int argc, char** argv) {
                 ops, w.lo.size(), kRepeats);
     std::printf("  %-34s %8.3f ns/op\n", "project rule (down/up, local type)", project);
     std::printf("  %-34s %8.3f ns/op\n", "std::nextafter on each bound", next);
+    std::printf("  %-34s %8.3f ns/op\n", "upward mode, lower bounds negated", upward);
+    std::printf("  %-34s %8.3f ns/op\n", "no widening (unsound floor)", none);
     std::printf("  %-34s %8.3f ns/op\n", "cdpr::interval::Interval (core)", core);
-    std::printf("  ratio nextafter / project: %.2f\n", next / project);
+    std::printf("  ratio to project: nextafter %.2f, upward %.2f, none %.2f\n", next / project,
+                upward / project, none / project);
     // Precision (untimed): how much wider the project rule's enclosures of p(x) are than
     // nextafter's, relative to nextafter's width, over the boxes.
     double excess = 0.0, excess_max = 0.0;
@@ -170,11 +209,23 @@ int main(int argc, char** argv) {
         const double e = ((a.hi - a.lo) - (b.hi - b.lo)) / (b.hi - b.lo);
         excess += e;
         excess_max = std::max(excess_max, e);
+        // The upward rule must enclose what nextafter encloses, or the comparison is void.
+        Iv<UpwardRule> u;
+        {
+            const UpwardMode mode;
+            u = horner<UpwardRule>(w, w.lo[j], w.hi[j]);
+        }
+        if (!(u.lo <= b.hi && u.hi >= b.lo) || u.hi - u.lo > 2.0 * (b.hi - b.lo)) {
+            std::fprintf(stderr, "bench_rounding: the upward rule's p(x) [%g, %g] is not nextafter's [%g, %g]\n",
+                         u.lo, u.hi, b.lo, b.hi);
+            return 1;
+        }
     }
     std::printf("  width of p(x), project / nextafter - 1: mean %.3g, max %.3g\n",
                 excess / (double)w.lo.size(), excess_max);
     // The sums keep the timed work observable.
-    std::printf("  checksums: %.6e %.6e %.6e %.6e %.6e %.6e %g\n", s_project.lo, s_project.hi,
-                s_next.lo, s_next.hi, s_core.lo, s_core.hi, warm.lo + warm.hi);
+    std::printf("  checksums: %.6e %.6e %.6e %.6e %.6e %.6e %.6e %.6e %.6e %.6e %g\n", s_project.lo,
+                s_project.hi, s_next.lo, s_next.hi, s_upward.lo, s_upward.hi, s_none.lo, s_none.hi,
+                s_core.lo, s_core.hi, warm.lo + warm.hi);
     return 0;
 }
