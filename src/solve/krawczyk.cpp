@@ -3,6 +3,7 @@
 #include "cdpr/interval/extended_division.hpp"
 #include "cdpr/interval/simd_clones.hpp"
 #include "cdpr/solve/quadratic_terms.hpp"
+#include "cdpr/solve/sum_bounds.hpp"
 
 #include <algorithm>
 #include <cfloat>
@@ -57,14 +58,6 @@ CDPR_SIMD_CLONES bool invert(double (&a)[kMaxDim][kMaxDim], double (&inv)[kMaxDi
     return true;
 }
 
-// Relative bound for the rounding of a floating-point sum of `terms` non-negative terms, each
-// with up to three roundings of its own (a product of three factors, or of a rounded sum):
-// (terms + 4) 2^-52 >= 2 gamma_{terms + 3}, so a factor (1 + sum_bound) covers the sum's
-// rounding and that of the bound's own few operations.
-double sum_bound(int terms) { return (terms + 4) * 0x1p-52; }
-// Under flush-to-zero each product and each partial sum may lose up to 2^-1022: an absolute
-// term covering `terms` products of three factors and their sum, and a few more operations.
-double flush_bound(int terms) { return (3 * terms + 8) * DBL_MIN; }
 }  // namespace
 
 Krawczyk::Krawczyk(const expr::Tape& tape, bool hansen_sengupta)
@@ -303,8 +296,10 @@ CDPR_SIMD_CLONES bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& 
         return mbox;
     };
     if (quadratic_) {
-        // f(m) and J(m): the quadratic terms carry the rest, exactly.
-        jacobian_valid_ = tape_->jacobian(centre(), fm_.data(), J_.data(), w, n);
+        // f(m) and J(m), from the coefficients (no tape pass) where they are thin: the
+        // quadratic terms carry the rest, exactly.
+        jacobian_valid_ = quadratic_->thin ? quadratic_->at(m_.data(), fm_.data(), J_.data())
+                                           : tape_->jacobian(centre(), fm_.data(), J_.data(), w, n);
         if (!jacobian_valid_) return false;
         slopes_pending_ = true;
         if (excluded_second_order()) {

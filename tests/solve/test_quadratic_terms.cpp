@@ -21,9 +21,13 @@ struct RandomQuadratic {
     expr::Graph g;
     std::vector<expr::Expr> eqs;
     std::vector<double> p;
+    bool has_thick = false;  // a constant wider than a point
 };
 
-RandomQuadratic random_quadratic(int n, std::mt19937& rng, bool thick_constants = true) {
+// With `pick`, each thick constant is replaced by one point of it, c + s r with s drawn from
+// pick in [-0.9, 0.9] (the same rng state then gives the same system otherwise): a system whose
+// exact values the thick one's enclosures must hold.
+RandomQuadratic random_quadratic(int n, std::mt19937& rng, bool thick_constants = true, std::mt19937* pick = nullptr) {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     RandomQuadratic s;
     for (int i = 0; i < n; ++i) s.p.push_back(2.0 * u(rng));
@@ -31,6 +35,8 @@ RandomQuadratic random_quadratic(int n, std::mt19937& rng, bool thick_constants 
     for (int i = 0; i < n; ++i) x.push_back(expr::variable(s.g, i));
     auto thick = [&](double c) {  // an enclosure of c, sometimes a wide one
         const double r = thick_constants && u(rng) > 0.5 ? 1e-3 * std::fabs(c) : 0.0;
+        s.has_thick = s.has_thick || r > 0.0;
+        if (pick) return expr::constant(s.g, c + 0.9 * u(*pick) * r);
         return expr::constant(s.g, Interval(c - r, c + r));
     };
     for (int e = 0; e < n; ++e) {
@@ -98,6 +104,69 @@ TEST_CASE("the quadratic terms of a tape are its exact expansion about any centr
             }
         }
     }
+}
+
+TEST_CASE("f and J at a point from the coefficients hold the tape's exact values", "[solve]") {
+    const interval::ScopedFpState fp;
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    for (int trial = 0; trial < 60; ++trial) {
+        const int n = 2 + trial % 11;
+        const bool thick = trial % 2 == 1;
+        std::mt19937 same = rng, pick(100 + trial);
+        RandomQuadratic s = random_quadratic(n, rng, thick);
+        RandomQuadratic picked = random_quadratic(n, same, thick, &pick);  // one system in s's constants
+        const expr::Tape t(s.g, s.eqs, n), tp(picked.g, picked.eqs, n);
+        const auto q = solve::QuadraticTerms::of(t);
+        REQUIRE(q);
+        CHECK(q->thin == !s.has_thick);
+        expr::Workspace w;
+        tp.prepare(w);
+        for (int k = 0; k < 20; ++k) {
+            std::vector<double> m(n);
+            Box mb(n);
+            for (int i = 0; i < n; ++i) {
+                // Some coordinates at 0, and some tiny, where products flush to zero.
+                m[i] = k % 5 == 0 && i % 3 == 0 ? 0.0 : k % 7 == 0 ? 1e-160 * u(rng) : u(rng);
+                mb[i] = Interval(m[i]);
+            }
+            std::vector<Interval> f(n), J(n * n), fp_(n), Jp(n * n);
+            REQUIRE(q->at(m.data(), f.data(), J.data()));
+            REQUIRE(tp.jacobian(mb, fp_.data(), Jp.data(), w, n));
+            for (int e = 0; e < n; ++e) {
+                INFO("trial " << trial << " point " << k << " equation " << e);
+                // Both hold the picked system's exact f(m) and J(m); with thin constants the
+                // enclosures are tight (the terms are O(1-100) here: 1e-11 is ~10^4 of their ulps).
+                CHECK(!interval::intersect(f[e], fp_[e]).is_empty());
+                if (q->thin) CHECK(f[e].width() < 1e-11);
+                for (int j = 0; j < n; ++j) {
+                    CHECK(!interval::intersect(J[e * n + j], Jp[e * n + j]).is_empty());
+                    if (!q->thin) continue;
+                    CHECK(J[e * n + j].width() < 1e-11);
+                    // Exactly 0 where the tape's derivative is: no term reaches that entry.
+                    if (Jp[e * n + j].lo() == 0.0 && Jp[e * n + j].hi() == 0.0)
+                        CHECK((J[e * n + j].lo() == 0.0 && J[e * n + j].hi() == 0.0));
+                }
+            }
+        }
+    }
+}
+
+TEST_CASE("f at a point from the coefficients holds a product that flushes to zero", "[solve][ftz]") {
+    const interval::ScopedFpState fp;  // flush-to-zero on
+    expr::Graph g;
+    const auto x = expr::variable(g, 0), y = expr::variable(g, 1);
+    // 1e300 x y at x = y = 1e-160: x y = 1e-320 flushes to 0, the exact value is 1e-20. (Written
+    // (1e300 x) y, so that the tape's own enclosure of f(0) stays about 2^-1022 wide.)
+    const auto q = solve::QuadraticTerms::of(expr::Tape(g, {(1e300 * x) * y, y - 1.0}, 2));
+    REQUIRE(q);
+    const double m[2] = {1e-160, 1e-160};
+    Interval f[2], J[4];
+    REQUIRE(q->at(m, f, J));
+    CHECK(f[0].lo() <= 0.99e-20);
+    CHECK(f[0].hi() >= 1.01e-20);
+    CHECK(f[0].hi() < 1e-6);  // and no more than the flushed products' bound
+    CHECK(J[0].contains(1e140));
 }
 
 TEST_CASE("only polynomials of degree at most 2 get quadratic terms, with their structure", "[solve]") {

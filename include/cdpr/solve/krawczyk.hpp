@@ -15,7 +15,8 @@
 // f(m + d) = f(m) + J(m) d + sum c_jl d_j d_l instead (quadratic_terms.hpp), preconditioned term by
 // term: K(X) ⊂ m - C f(m) + (I - C J(m)) d - sum (C c_jl) d_j d_l, with d_j^2 in [0, r_j^2];
 // the slope matrix S(X, m) = J(m) + H d / 2 and J(X) = J(m) + H d come from the same terms,
-// preconditioned too, for Hansen-Sengupta and the uniqueness test.
+// preconditioned too, for Hansen-Sengupta and the uniqueness test; and f(m), J(m) from the
+// coefficients (QuadraticTerms::at) when they are thin.
 // Uses the first num_vars equations of the tape (the square system; any further ones are
 // redundant and left to HC4). All buffers are members: one Krawczyk per thread, no allocation.
 #include <array>
