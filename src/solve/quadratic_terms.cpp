@@ -48,13 +48,17 @@ std::optional<QuadraticTerms> QuadraticTerms::of(const expr::Tape& tape) {
             used[e * n + j] = 1;
         }
     }
-    // H[(e * n + j) * n + l] ⊇ d^2 f_e / dx_j dx_l
+    // H[(e * n + j) * n + l] ⊇ d^2 f_e / dx_j dx_l = (J_ej(t e_l) - J_ej(0)) / t. With t = 2^20
+    // (the division is exact) the widening of J(0), on the scale of the robot, is divided by t
+    // too: each coefficient is known to about its own rounding, not to that of J(0) (with t = 1,
+    // a coefficient 1 next to |J(0)| = 2000 was 1 ± 1e-12).
+    constexpr double t = 0x1p20;
     std::vector<Interval> H(static_cast<std::size_t>(n) * n * n);
     for (int l = 0; l < n; ++l) {
-        point[l] = Interval(1.0);
+        point[l] = Interval(t);
         if (!tape.jacobian(point, f.data(), Jl.data(), w, n)) return std::nullopt;
         point[l] = Interval(0.0);
-        for (int k = 0; k < n * n; ++k) H[k * n + l] = Jl[k] - J0[k];
+        for (int k = 0; k < n * n; ++k) H[k * n + l] = (Jl[k] - J0[k]) / Interval(t);
     }
     // Which second derivatives are identically 0, from the formulas (their enclosures above are
     // not exactly 0: the outward rounding widens every difference).
@@ -131,9 +135,10 @@ std::optional<QuadraticTerms> QuadraticTerms::of(const expr::Tape& tape) {
 // sum rad_k |P_k|, and B (1 + g) >= sum w_k |P_k| (non-negative terms, rounded). Under
 // flush-to-zero a product may lose 2^-1022: a summand then loses at most |mid_k| 2^-1022 (p_k
 // flushed before mid_k multiplies it) and its bound w_k 2^-1022, which row_flush (the sum of
-// |mid_k| + w_k over the row's terms of degree 2, the only products of two coordinates)
-// times 2^-1022 covers; row_tiny = (4 N + 8) 2^-1022 covers every other flushed product and
-// partial sum, as Krawczyk's tiny2 (krawczyk.cpp).
+// |mid_k| + w_k over the row's terms of degree 2: their products of two coordinates, and 2 m_j
+// of a square's derivative, which flushes for a subnormal m_j) times 2^-1022 covers; row_tiny =
+// (4 N + 8) 2^-1022 covers every other flushed product and partial sum, as Krawczyk's tiny2
+// (krawczyk.cpp). The few roundings of rad itself fall within g's margin over gamma_{N+1}.
 bool QuadraticTerms::at(const double* m, Interval* f, Interval* J) const {
     using interval::kMaxDim;
     const int slots = static_cast<int>(slot_entry.size());

@@ -83,6 +83,9 @@ struct UpwardMode {
     ~UpwardMode() { std::fesetround(saved); }
 };
 
+struct Workload;
+Iv<UpwardRule> horner_upward(const Workload& w, double lo, double hi);
+
 struct Workload {
     std::vector<double> lo, hi;  // boxes (one variable each)
     double c[3][2];              // coefficients c0, c1, c2 as [lo, hi]
@@ -130,6 +133,12 @@ Iv<Rule> horner(const Workload& w, double lo, double hi) {
     using I = Iv<Rule>;
     const I c0{w.c[0][0], w.c[0][1]}, c1{w.c[1][0], w.c[1][1]}, c2{w.c[2][0], w.c[2][1]}, x{lo, hi};
     return (c2 * x + c1) * x + c0;
+}
+
+// Not inlined, so that no product computed in round to nearest before the mode changed is reused.
+[[gnu::noinline]] Iv<UpwardRule> horner_upward(const Workload& w, double lo, double hi) {
+    const UpwardMode mode;
+    return horner<UpwardRule>(w, lo, hi);
 }
 
 template <class Rule>
@@ -209,17 +218,27 @@ int main(int argc, char** argv) {
         const double e = ((a.hi - a.lo) - (b.hi - b.lo)) / (b.hi - b.lo);
         excess += e;
         excess_max = std::max(excess_max, e);
-        // The upward rule must enclose what nextafter encloses, or the comparison is void.
-        Iv<UpwardRule> u;
-        {
-            const UpwardMode mode;
-            u = horner<UpwardRule>(w, w.lo[j], w.hi[j]);
-        }
-        if (!(u.lo <= b.hi && u.hi >= b.lo) || u.hi - u.lo > 2.0 * (b.hi - b.lo)) {
-            std::fprintf(stderr, "bench_rounding: the upward rule's p(x) [%g, %g] is not nextafter's [%g, %g]\n",
-                         u.lo, u.hi, b.lo, b.hi);
+    }
+    // The upward rule's figures count only if it is what it claims (else exit status 1). By
+    // inclusion monotonicity (each operation's lower bound RD(x) lies between nextafter's below
+    // RN(x) and RN(x) itself) its enclosure lies inside nextafter's and holds the unwidened
+    // round-to-nearest one, and it differs from the latter on some box: built without
+    // -frounding-math, GCC folds the negations and this check fails.
+    bool directed = false;
+    for (std::size_t j = 0; j < w.lo.size(); ++j) {
+        const auto b = horner<NextafterRule>(w, w.lo[j], w.hi[j]);
+        const auto n = horner<NoRule>(w, w.lo[j], w.hi[j]);
+        const auto u = horner_upward(w, w.lo[j], w.hi[j]);
+        if (!(b.lo <= u.lo && u.lo <= n.lo && n.hi <= u.hi && u.hi <= b.hi)) {
+            std::fprintf(stderr, "bench_rounding: the upward rule's p(x) [%g, %g] is not between [%g, %g] and [%g, %g]\n",
+                         u.lo, u.hi, n.lo, n.hi, b.lo, b.hi);
             return 1;
         }
+        directed = directed || u.lo != n.lo || u.hi != n.hi;
+    }
+    if (!directed) {
+        std::fprintf(stderr, "bench_rounding: the upward rule rounded to nearest\n");
+        return 1;
     }
     std::printf("  width of p(x), project / nextafter - 1: mean %.3g, max %.3g\n",
                 excess / (double)w.lo.size(), excess_max);

@@ -167,6 +167,41 @@ TEST_CASE("f at a point from the coefficients holds a product that flushes to ze
     CHECK(f[0].hi() >= 1.01e-20);
     CHECK(f[0].hi() < 1e-6);  // and no more than the flushed products' bound
     CHECK(J[0].contains(1e140));
+    // A square's derivative 2 c x at a subnormal x: 2 x flushes to 0, the exact J is 2e-10.
+    const auto sq = solve::QuadraticTerms::of(expr::Tape(g, {(1e300 * x) * x, y - 1.0}, 2));
+    REQUIRE(sq);
+    const double s[2] = {1e-310, 1.0};
+    REQUIRE(sq->at(s, f, J));
+    CHECK(J[0].lo() <= 1.99e-10);
+    CHECK(J[0].hi() >= 2.01e-10);
+}
+
+TEST_CASE("f and J at a point from the coefficients hold the exact values where their terms cancel", "[solve]") {
+    const interval::ScopedFpState fp;
+    // (x - a)^2 - L^2 near its root a + L: the expansion about 0, a^2 - L^2 - 2 a x + x^2, adds
+    // terms of 1e6 to a value near 0. The exact values, in long double (x - a is exact: Sterbenz),
+    // must lie in the enclosures.
+    expr::Graph g;
+    const auto x = expr::variable(g, 0), y = expr::variable(g, 1);
+    const double a = 1000.1, L = 0.5;
+    const auto q = solve::QuadraticTerms::of(expr::Tape(g, {sqr(x - a) - L * L, y - 1.0}, 2));
+    REQUIRE(q);
+    CHECK(q->thin);
+    for (const double delta : {0.0, 1e-13, -3e-9, 2e-6, 0.01, -0.7}) {
+        const double m[2] = {a + L + delta, 0.3};
+        Interval f[2], J[4];
+        REQUIRE(q->at(m, f, J));
+        const long double d = static_cast<long double>(m[0]) - a;
+        const long double exact_f = d * d - static_cast<long double>(L) * L, exact_J = 2 * d;
+        INFO("delta " << delta);
+        CHECK(static_cast<long double>(f[0].lo()) <= exact_f);
+        CHECK(exact_f <= static_cast<long double>(f[0].hi()));
+        CHECK(static_cast<long double>(J[0].lo()) <= exact_J);
+        CHECK(exact_J <= static_cast<long double>(J[0].hi()));
+        CHECK(f[0].width() < 1e-7);  // a few 2^-52 of the terms (4e6 in all) times their count
+        CHECK(f[1].contains(m[1] - 1.0));
+        CHECK((J[1].lo() == 0.0 && J[1].hi() == 0.0));  // f_0 does not depend on y
+    }
 }
 
 TEST_CASE("only polynomials of degree at most 2 get quadratic terms, with their structure", "[solve]") {

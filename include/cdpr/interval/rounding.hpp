@@ -7,10 +7,10 @@
 // development machine, one core, 10^7 interval multiply-adds, median of 7 runs:
 //   widen by |r|*2^-51 + 2^-1022:   4.9-5.1 ns per multiply-add
 //   std::nextafter on each bound:    25-27 ns (5.2-5.4x slower: a libm call per bound)
-// for results on average 1.2e-14 (relative) wider. The rounding mode set upward once per search,
-// lower bounds by negation (under -frounding-math, or GCC folds the negations away), is 3x
-// faster in that loop but only ~7 % faster in the solver, and every rule would need a new proof
-// (docs/performance.md, "Interval rounding").
+// for results on average 1.2e-14 (relative) wider (2026-12-13; on 2026-12-24's slower VM 5.7-6.2
+// and 32-35 ns). The rounding mode set upward once per search, lower bounds by negation (under
+// -frounding-math, or GCC folds the negations away), is 3x faster in that loop but 7-14 % in
+// the solver, and every rule would need a new proof (docs/performance.md, "Interval rounding").
 //
 // Why it is sound. Let x be the exact result of one operation (+, -, *, /, sqrt) on doubles and
 // r = RN(x). Then |x - r| <= 2^-53 |r| + 2^-1075 (relative error u = 2^-53 for normal r, absolute

@@ -43,10 +43,12 @@ struct QuadraticTerms {
     // slot_entry[s] = e n + j, in ascending order, and slot_row[s] = e.
     std::vector<int> slot_entry, slot_row;
 
-    // Whether every coefficient is known to within rounding (radius <= 2^-40 of its row's largest):
-    // then at() is as good as the tape's pass. Wider interval constants appear in f(0), J(0) and
-    // in the expansion's terms at once (c (x - p) = c x - c p), so at() would count their width
-    // twice where the tape's pass counts it once: Krawczyk takes the tape's pass for them.
+    // Whether every coefficient is known to within rounding (radius <= 2^-40 of its row's largest
+    // coefficient): then at()'s enclosures are a few rounding errors of the expansion's terms
+    // wide (the terms about 0, sum |c| |m_j m_l|, which are larger than the tape's centred ones,
+    // (m - a)^2 against m^2 + 2 |a m| + a^2). A wider interval constant c in c (x - p) would widen
+    // at()'s result by its width times |x| + |p| where the tape's pass has |x - p|, unbounded in
+    // relative terms near a root: Krawczyk takes the tape's pass then.
     bool thin = true;
 
     // Enclosures of f(m) and of J(m) (row-major, n x n) at the point m, computed in floating
@@ -58,8 +60,9 @@ struct QuadraticTerms {
 
     // The terms of the first n equations of the tape (n = its number of unknowns), or nothing
     // when one of them is not a polynomial of degree <= 2 or a coefficient's enclosure is not
-    // finite. The coefficients come from interval Jacobians at points, H_e e_l = J_e(e_l) - J_e(0)
-    // (J is affine), so each encloses the exact coefficient of the tape's exact polynomial.
+    // finite. The coefficients come from interval Jacobians at points,
+    // H_e e_l = (J_e(t e_l) - J_e(0)) / t with t = 2^20 (J is affine), so each encloses the
+    // exact coefficient of the tape's exact polynomial.
     static std::optional<QuadraticTerms> of(const expr::Tape& tape);
 };
 
