@@ -139,7 +139,7 @@ std::optional<QuadraticTerms> QuadraticTerms::of(const expr::Tape& tape) {
 // of a square's derivative, which flushes for a subnormal m_j) times 2^-1022 covers; row_tiny =
 // (4 N + 8) 2^-1022 covers every other flushed product and partial sum, as Krawczyk's tiny2
 // (krawczyk.cpp). The few roundings of rad itself fall within g's margin over gamma_{N+1}.
-bool QuadraticTerms::at(const double* m, Interval* f, Interval* J) const {
+bool QuadraticTerms::at(const double* m, Interval* f, double* J_mid, double* J_rad) const {
     using interval::kMaxDim;
     const int slots = static_cast<int>(slot_entry.size());
     double fs[kMaxDim], fb[kMaxDim];                      // S and B of f_e
@@ -180,12 +180,12 @@ bool QuadraticTerms::at(const double* m, Interval* f, Interval* J) const {
         f[e] = Interval(interval::down(fs[e] - rad), interval::up(fs[e] + rad));
         finite = finite && std::isfinite(f[e].lo()) && std::isfinite(f[e].hi());
     }
-    for (int k = 0; k < n * n; ++k) J[k] = Interval(0.0);
+    for (int k = 0; k < n * n; ++k) J_mid[k] = J_rad[k] = 0.0;
     for (int k = 0; k < slots; ++k) {
         const int entry = slot_entry[k], e = slot_row[k];
-        const double rad = Jb[k] * (1.0 + row_g[e]) + absolute[e];
-        J[entry] = Interval(interval::down(Js[k] - rad), interval::up(Js[k] + rad));
-        finite = finite && std::isfinite(J[entry].lo()) && std::isfinite(J[entry].hi());
+        J_mid[entry] = Js[k];
+        J_rad[entry] = interval::up(Jb[k] * (1.0 + row_g[e]) + absolute[e]);
+        finite = finite && std::isfinite(Js[k]) && std::isfinite(J_rad[entry]);
     }
     return finite;
 }

@@ -61,6 +61,16 @@ RandomQuadratic random_quadratic(int n, std::mt19937& rng, bool thick_constants 
     }
     return s;
 }
+// QuadraticTerms::at with J as intervals [mid - rad, mid + rad] (outward), exactly [0, 0]
+// where mid and rad are.
+bool at(const solve::QuadraticTerms& q, const double* m, Interval* f, Interval* J) {
+    std::vector<double> mid(q.n * q.n), rad(q.n * q.n);
+    if (!q.at(m, f, mid.data(), rad.data())) return false;
+    for (int k = 0; k < q.n * q.n; ++k)
+        J[k] = mid[k] == 0.0 && rad[k] == 0.0 ? Interval(0.0)
+                                              : Interval(interval::down(mid[k] - rad[k]), interval::up(mid[k] + rad[k]));
+    return true;
+}
 }  // namespace
 
 TEST_CASE("the quadratic terms of a tape are its exact expansion about any centre", "[solve]") {
@@ -131,7 +141,7 @@ TEST_CASE("f and J at a point from the coefficients hold the tape's exact values
                 mb[i] = Interval(m[i]);
             }
             std::vector<Interval> f(n), J(n * n), fp_(n), Jp(n * n);
-            REQUIRE(q->at(m.data(), f.data(), J.data()));
+            REQUIRE(at(*q, m.data(), f.data(), J.data()));
             REQUIRE(tp.jacobian(mb, fp_.data(), Jp.data(), w, n));
             for (int e = 0; e < n; ++e) {
                 INFO("trial " << trial << " point " << k << " equation " << e);
@@ -162,7 +172,7 @@ TEST_CASE("f at a point from the coefficients holds a product that flushes to ze
     REQUIRE(q);
     const double m[2] = {1e-160, 1e-160};
     Interval f[2], J[4];
-    REQUIRE(q->at(m, f, J));
+    REQUIRE(at(*q, m, f, J));
     CHECK(f[0].lo() <= 0.99e-20);
     CHECK(f[0].hi() >= 1.01e-20);
     CHECK(f[0].hi() < 1e-6);  // and no more than the flushed products' bound
@@ -171,7 +181,7 @@ TEST_CASE("f at a point from the coefficients holds a product that flushes to ze
     const auto sq = solve::QuadraticTerms::of(expr::Tape(g, {(1e300 * x) * x, y - 1.0}, 2));
     REQUIRE(sq);
     const double s[2] = {1e-310, 1.0};
-    REQUIRE(sq->at(s, f, J));
+    REQUIRE(at(*sq, s, f, J));
     CHECK(J[0].lo() <= 1.99e-10);
     CHECK(J[0].hi() >= 2.01e-10);
 }
@@ -190,7 +200,7 @@ TEST_CASE("f and J at a point from the coefficients hold the exact values where 
     for (const double delta : {0.0, 1e-13, -3e-9, 2e-6, 0.01, -0.7}) {
         const double m[2] = {a + L + delta, 0.3};
         Interval f[2], J[4];
-        REQUIRE(q->at(m, f, J));
+        REQUIRE(at(*q, m, f, J));
         const long double d = static_cast<long double>(m[0]) - a;
         const long double exact_f = d * d - static_cast<long double>(L) * L, exact_J = 2 * d;
         INFO("delta " << delta);

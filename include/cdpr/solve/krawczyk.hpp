@@ -59,14 +59,20 @@ private:
     bool excluded_first_order() const;
     double radius_product(int j, int l) const;
     bool excluded_second_order() const;
-    // M = I - C J_ and C f(m); then, with the quadratic terms, their part (krawczyk.cpp).
+    // M = I - C J and C f(m); then, with the quadratic terms, their part (krawczyk.cpp).
     void first_order(const double (&C)[interval::kMaxDim][interval::kMaxDim], bool point);
     void second_order(const double (&C)[interval::kMaxDim][interval::kMaxDim], Enclosure enclosure, double* lower,
                       double* upper);
 
+    // Jm_, Jr_ from J_: the midpoint-radius form first_order() and the inverse work on.
+    void split_jacobian();
+
     const expr::Tape* tape_;
     int n_;
     std::array<interval::Interval, interval::kMaxDim * interval::kMaxDim> J_{};
+    // J_ in midpoint-radius form (J in [Jm_ - Jr_, Jm_ + Jr_]); with thin quadratic terms only
+    // these hold J(m), and J_ is made from them on demand (last_jacobian).
+    std::array<double, interval::kMaxDim * interval::kMaxDim> Jm_{}, Jr_{};
     // M = I - C J(X): its entries' magnitudes, and M_ii (1 - M_ii: Hansen-Sengupta's divisors).
     std::array<double, interval::kMaxDim * interval::kMaxDim> M_mag_{};
     std::array<interval::Interval, interval::kMaxDim> fX_{}, fm_{}, K_{}, Cf_{}, H_{}, M_diag_{};
@@ -74,7 +80,7 @@ private:
     std::optional<QuadraticTerms> quadratic_;
     // Per pair p and row i of C (at p * kMaxDim + i): bounds of |Q_ip|, max(Q_ip, 0), max(-Q_ip, 0).
     std::vector<double> Q_mag_, Q_pos_, Q_neg_;
-    bool slopes_pending_ = false;  // J_ holds J(m): last_jacobian() widens it to S(X, m)
+    bool slopes_pending_ = false;  // Jm_, Jr_ hold J(m): last_jacobian() makes S(X, m) in J_
     bool hansen_sengupta_ = true;
     std::array<double, interval::kMaxDim> m_{};
     bool jacobian_valid_ = false;

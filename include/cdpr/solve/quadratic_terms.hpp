@@ -51,12 +51,14 @@ struct QuadraticTerms {
     // relative terms near a root: Krawczyk takes the tape's pass then.
     bool thin = true;
 
-    // Enclosures of f(m) and of J(m) (row-major, n x n) at the point m, computed in floating
-    // point from the coefficients' midpoints with a rigorous bound on the rounding and the
-    // coefficients' radii (as Krawczyk's matrix products, krawczyk.cpp): a few hundred
-    // operations where the tape's interval pass with derivatives costs several times more.
-    // False when one is not finite. Needs the search's floating-point state (fp_state.hpp).
-    bool at(const double* m, interval::Interval* f, interval::Interval* J) const;
+    // Enclosures of f(m), and of J(m) in midpoint-radius form (row-major, n x n: J_ej(m) lies in
+    // [J_mid - J_rad, J_mid + J_rad], both exactly 0 where no term reaches it), at the point m,
+    // computed in floating point from the coefficients' midpoints with a rigorous bound on the
+    // rounding and the coefficients' radii (as Krawczyk's matrix products, krawczyk.cpp, which
+    // take J in that form): a few hundred operations where the tape's interval pass with
+    // derivatives costs several times more. False when one is not finite. Needs the search's
+    // floating-point state (fp_state.hpp).
+    bool at(const double* m, interval::Interval* f, double* J_mid, double* J_rad) const;
 
     // The terms of the first n equations of the tape (n = its number of unknowns), or nothing
     // when one of them is not a polynomial of degree <= 2 or a coefficient's enclosure is not
