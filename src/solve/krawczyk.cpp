@@ -105,8 +105,12 @@ CDPR_SIMD_CLONES bool Krawczyk::excluded_second_order() const {
     const int n = n_;
     double above[kMaxDim], below[kMaxDim];  // the terms' bounds, upward and downward (>= 0)
     for (int e = 0; e < n; ++e) {
-        double s = 0.0;  // |J_ej| <= |Jm| + Jr: one more rounding per term, in (1 + g)
-        for (int j = 0; j < n; ++j) s += (std::fabs(Jm_[e * n + j]) + Jr_[e * n + j]) * r_[j];
+        double s = 0.0;
+        if (quadratic_->thin) {  // |J_ej| <= |Jm| + Jr: one more rounding per term, in (1 + g)
+            for (int j = 0; j < n; ++j) s += (std::fabs(Jm_[e * n + j]) + Jr_[e * n + j]) * r_[j];
+        } else {  // J_ holds the tape's J(m)
+            for (int j = 0; j < n; ++j) s += J_[e * n + j].mag() * r_[j];
+        }
         above[e] = below[e] = s;
     }
     for (const QuadraticTerms::Term& t : quadratic_->terms) {
@@ -403,14 +407,18 @@ CDPR_SIMD_CLONES bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& 
     return true;
 }
 
-// With the quadratic terms J_ holds J(m) after a step; the slope matrix over the box,
-// S_ej = J_ej(m) + sum_l H_ejl d_l / 2, is made from it only when asked for (the smear bisector).
+// With the quadratic terms J(m) is known after a step (in Jm_, Jr_ where the terms are thin,
+// else in J_ too); the slope matrix over the box, S_ej = J_ej(m) + sum_l H_ejl d_l / 2, is made
+// from it only when asked for (the smear bisector).
 const interval::Interval* Krawczyk::last_jacobian() {
     if (slopes_pending_) {
         slopes_pending_ = false;
         const int n = n_;
-        for (int k = 0; k < n * n; ++k)
-            J_[k] = Interval(interval::down(Jm_[k] - Jr_[k]), interval::up(Jm_[k] + Jr_[k]));
+        if (quadratic_->thin)
+            for (int k = 0; k < n * n; ++k)
+                J_[k] = Jm_[k] == 0.0 && Jr_[k] == 0.0
+                            ? Interval(0.0)  // no term reaches it: exactly 0
+                            : Interval(interval::down(Jm_[k] - Jr_[k]), interval::up(Jm_[k] + Jr_[k]));
         for (const QuadraticTerms::Term& t : quadratic_->terms) {
             const Interval c(t.lo, t.hi);
             if (t.j == t.l) {

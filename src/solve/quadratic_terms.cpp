@@ -185,7 +185,7 @@ bool QuadraticTerms::at(const double* m, Interval* f, double* J_mid, double* J_r
         const int entry = slot_entry[k], e = slot_row[k];
         J_mid[entry] = Js[k];
         J_rad[entry] = interval::up(Jb[k] * (1.0 + row_g[e]) + absolute[e]);
-        finite = finite && std::isfinite(Js[k]) && std::isfinite(J_rad[entry]);
+        finite = finite && std::isfinite(std::fabs(Js[k]) + J_rad[entry]);
     }
     return finite;
 }

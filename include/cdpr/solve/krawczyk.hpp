@@ -70,8 +70,9 @@ private:
     const expr::Tape* tape_;
     int n_;
     std::array<interval::Interval, interval::kMaxDim * interval::kMaxDim> J_{};
-    // J_ in midpoint-radius form (J in [Jm_ - Jr_, Jm_ + Jr_]); with thin quadratic terms only
-    // these hold J(m), and J_ is made from them on demand (last_jacobian).
+    // J in midpoint-radius form (J in [Jm_ - Jr_, Jm_ + Jr_]); with thin quadratic terms only
+    // these hold J(m) (from QuadraticTerms::at), and J_ is made from them on demand
+    // (last_jacobian); on the tape's paths they are split from J_.
     std::array<double, interval::kMaxDim * interval::kMaxDim> Jm_{}, Jr_{};
     // M = I - C J(X): its entries' magnitudes, and M_ii (1 - M_ii: Hansen-Sengupta's divisors).
     std::array<double, interval::kMaxDim * interval::kMaxDim> M_mag_{};
