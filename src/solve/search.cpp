@@ -88,13 +88,10 @@ bool Search::contract(Box& box, SearchStats& stats, bool& unique) {
     return true;
 }
 
-// The box is proved to hold one solution: tighten it, polish the point, and inflate a larger
-// box around it in which it is still the only one.
-Solution Search::certify(const Box& box, SearchStats& stats) {
-    Solution s;
-    s.status = SolutionStatus::Certified;
-    Box e = box;
-    for (int it = 0; it < 30; ++it) {  // K(X) ⊂ X stays unique; iterate to a tight enclosure
+// Krawczyk's steps from a box proved to hold one root, to a tight enclosure (K(X) ⊂ X keeps
+// that root), and the point polished from its midpoint.
+void Search::tighten(Box e, Solution& s, SearchStats& stats) {
+    for (int it = 0; it < 30; ++it) {
         const double w = e.max_width();
         Box next = e;
         ++stats.newton_steps;
@@ -106,11 +103,50 @@ Solution Search::certify(const Box& box, SearchStats& stats) {
     s.point.resize(e.size());
     e.midpoint(s.point);
     s.residual = newton_polish(system_->tape, e, s.point, w_);
+}
+
+// A box on a grid that depends on the root alone: side 32 g around the point rounded to a
+// multiple of g = 2^(ilogb(max(|x|, 1)) - bits) (the canonical frame's units, metres and |load|,
+// make 1 a size). The point moves in its last bits with the box the root was found in; rounded
+// to g it does not, unless it lies that close to the middle between two multiples (odds about
+// 2^(bits - 52) per coordinate).
+Box Search::canonical_box(const std::vector<double>& point, int bits) {
+    Box c(point.size());
+    for (std::size_t i = 0; i < point.size(); ++i) {
+        const double g = std::ldexp(1.0, std::ilogb(std::max(std::fabs(point[i]), 1.0)) - bits);
+        const double m = std::nearbyint(point[i] / g) * g;
+        c[i] = {m - 16.0 * g, m + 16.0 * g};
+    }
+    return c;
+}
+
+// The box is proved to hold one solution: tighten it, polish the point, and inflate a larger
+// box around it in which it is still the only one.
+Solution Search::certify(const Box& box, SearchStats& stats) {
+    Solution s;
+    s.status = SolutionStatus::Certified;
+    tighten(box, s, stats);
+    s.unique_region = box;
+
+    // The same root found in another box (another rank count, a resumed run, another search of
+    // the instance) must be reported with the same bits: tighten again from a box that depends on
+    // the root alone, when one holds this enclosure and is proved to hold one root. Coarse cells
+    // first (the rounding's tie is then least likely), finer ones for roots whose unique region is
+    // small; where none is proved the root keeps the enclosure of the box it was found in.
+    for (const int bits : {20, 28, 36}) {
+        const Box c = canonical_box(s.point, bits);
+        if (!s.enclosure.subset_of(c)) continue;
+        ++stats.newton_steps;
+        if (!newton_.proves_unique(c, w_)) continue;
+        tighten(c, s, stats);
+        if (c.max_width() > s.unique_region.max_width()) s.unique_region = c;
+        break;
+    }
 
     // Inflation: grow a box around the point while Krawczyk still proves uniqueness in it. The
     // unique region is one box so proved (the box itself or the widest trial), never a hull of
     // several: a hull of two unique boxes may hold other solutions.
-    s.unique_region = box;
+    const Box& e = s.enclosure;
     double r = std::max(4.0 * e.max_width(), 1e-9);
     for (int it = 0; it < 12; ++it, r *= 4.0) {
         Box trial(e.size());

@@ -9,6 +9,7 @@
 
 #include "cdpr/model/formulation_r1.hpp"
 #include "cdpr/solve/newton_polish.hpp"
+#include "cdpr/solve/search.hpp"
 #include "cdpr/solve/serial_driver.hpp"
 #include "paper_examples.hpp"
 
@@ -113,6 +114,45 @@ TEST_CASE("Example 2 returns exactly its 5 equilibria, all certified", "[model][
         CHECK(s.status == solve::SolutionStatus::Certified);
         CHECK(s.residual < 1e-10);
         for (int i = 0; i < 12; ++i) CHECK(s.enclosure[i].contains(s.point[i]));
+    }
+}
+
+TEST_CASE("a certified root has the same bits whichever box it is found in", "[model]") {
+    // Another rank count, a resumed run or another bisections-per-job splits the domain otherwise:
+    // the files must not change. Search boxes of many sizes and offsets around each root.
+    for (const int which : {1, 2}) {
+        const model::DgpProblem p(test::paper_example(which));
+        const solve::System& sys = p.system();
+        solve::Search whole(sys, {});
+        const auto all = whole.run(sys.domain);
+        REQUIRE(all.residual.empty());
+        std::mt19937 rng(which);
+        std::uniform_real_distribution<double> u(0.05, 1.0);
+        int searched = 0;
+        for (const auto& sol : all.solutions) {
+            REQUIRE(sol.status == solve::SolutionStatus::Certified);
+            for (const double size : {1e-9, 1e-6, 1e-4, 1e-2}) {
+                for (int k = 0; k < 4; ++k) {
+                    interval::Box box(sys.num_vars());
+                    for (int i = 0; i < sys.num_vars(); ++i) {
+                        const double x = sol.point[i], r = size * (1.0 + std::fabs(x));
+                        box[i] = interval::intersect(interval::Interval(x - r * u(rng), x + r * u(rng)), sys.domain[i]);
+                    }
+                    solve::Search part(sys, {});
+                    const auto found = part.run(box);
+                    for (const auto& f : found.solutions) {
+                        if (!f.enclosure.intersects(sol.enclosure)) continue;
+                        ++searched;
+                        CHECK(f.point == sol.point);  // bit for bit
+                        for (int i = 0; i < sys.num_vars(); ++i) {
+                            CHECK(f.enclosure[i].lo() == sol.enclosure[i].lo());
+                            CHECK(f.enclosure[i].hi() == sol.enclosure[i].hi());
+                        }
+                    }
+                }
+            }
+        }
+        CHECK(searched == static_cast<int>(all.solutions.size()) * 16);
     }
 }
 

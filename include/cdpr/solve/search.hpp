@@ -37,6 +37,8 @@ private:
     Fate process(interval::Box& box, SolutionSet& found, SearchStats& stats);
     bool contract(interval::Box& box, SearchStats& stats, bool& unique);
     Solution certify(const interval::Box& box, SearchStats& stats);
+    void tighten(interval::Box e, Solution& s, SearchStats& stats);
+    static interval::Box canonical_box(const std::vector<double>& point, int bits);
     double size_of(const interval::Box& box) const;
     bool worth_splitting(const interval::Box& box, std::size_t k) const;
     bool is_small(const interval::Box& box) const;  // no variable is worth splitting
