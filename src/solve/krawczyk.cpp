@@ -3,6 +3,7 @@
 #include "cdpr/interval/extended_division.hpp"
 #include "cdpr/interval/simd_clones.hpp"
 #include "cdpr/solve/quadratic_terms.hpp"
+#include "cdpr/solve/sum_bounds.hpp"
 
 #include <algorithm>
 #include <cfloat>
@@ -57,14 +58,6 @@ CDPR_SIMD_CLONES bool invert(double (&a)[kMaxDim][kMaxDim], double (&inv)[kMaxDi
     return true;
 }
 
-// Relative bound for the rounding of a floating-point sum of `terms` non-negative terms, each
-// with up to three roundings of its own (a product of three factors, or of a rounded sum):
-// (terms + 4) 2^-52 >= 2 gamma_{terms + 3}, so a factor (1 + sum_bound) covers the sum's
-// rounding and that of the bound's own few operations.
-double sum_bound(int terms) { return (terms + 4) * 0x1p-52; }
-// Under flush-to-zero each product and each partial sum may lose up to 2^-1022: an absolute
-// term covering `terms` products of three factors and their sum, and a few more operations.
-double flush_bound(int terms) { return (3 * terms + 8) * DBL_MIN; }
 }  // namespace
 
 Krawczyk::Krawczyk(const expr::Tape& tape, bool hansen_sengupta)
@@ -83,6 +76,14 @@ Krawczyk::Krawczyk(const expr::Tape& tape, bool hansen_sengupta)
 // times a coefficient that may be huge (flush_bound covers 2^-1022 per product, not that), so it
 // is taken no smaller than 2^-1022.
 double Krawczyk::radius_product(int j, int l) const { return std::max(r_[j] * r_[l], DBL_MIN); }
+
+void Krawczyk::split_jacobian() {
+    for (int k = 0; k < n_ * n_; ++k) {
+        const Interval& v = J_[k];
+        Jm_[k] = v.mid();
+        Jr_[k] = interval::up(std::max(v.hi() - Jm_[k], Jm_[k] - v.lo()));
+    }
+}
 
 // 0 must lie in f(m) + J(X)(X - m) (or S(X, m)(X - m)) ⊂ f(m) ± |J| r for every equation.
 bool Krawczyk::excluded_first_order() const {
@@ -105,7 +106,11 @@ CDPR_SIMD_CLONES bool Krawczyk::excluded_second_order() const {
     double above[kMaxDim], below[kMaxDim];  // the terms' bounds, upward and downward (>= 0)
     for (int e = 0; e < n; ++e) {
         double s = 0.0;
-        for (int j = 0; j < n; ++j) s += J_[e * n + j].mag() * r_[j];
+        if (quadratic_->thin) {  // |J_ej| <= |Jm| + Jr: one more rounding per term, in (1 + g)
+            for (int j = 0; j < n; ++j) s += (std::fabs(Jm_[e * n + j]) + Jr_[e * n + j]) * r_[j];
+        } else {  // J_ holds the tape's J(m)
+            for (int j = 0; j < n; ++j) s += J_[e * n + j].mag() * r_[j];
+        }
         above[e] = below[e] = s;
     }
     for (const QuadraticTerms::Term& t : quadratic_->terms) {
@@ -126,7 +131,7 @@ CDPR_SIMD_CLONES bool Krawczyk::excluded_second_order() const {
     return false;
 }
 
-// From C and the enclosure in J_ (`point`: of J at a point, so thin): M = I - C J_ (M_mag_,
+// From C and the enclosure of J in Jm_, Jr_ (`point`: of J at a point, so thin): M = I - C J (M_mag_,
 // M_diag_) and C f(m) (Cf_), in midpoint-radius form with floating-point matrix products and a rigorous bound on their
 // rounding errors (Rump's method), which is several times cheaper than n^3 interval operations.
 // For a dot product of length n in round-to-nearest (any order, with or without FMA),
@@ -145,9 +150,8 @@ CDPR_SIMD_CLONES void Krawczyk::first_order(const double (&C)[kMaxDim][kMaxDim],
     double col_max[kMaxDim] = {}, col_rad_max[kMaxDim] = {}, row_sum[kMaxDim] = {};
     for (int k = 0; k < n; ++k)
         for (int j = 0; j < n; ++j) {
-            const Interval& v = J_[k * n + j];
-            Jm[k][j] = v.mid();
-            Jr[k][j] = interval::up(std::max(v.hi() - Jm[k][j], Jm[k][j] - v.lo()));
+            Jm[k][j] = Jm_[k * n + j];
+            Jr[k][j] = Jr_[k * n + j];
             col_max[j] = std::max(col_max[j], std::fabs(Jm[k][j]));
             col_rad_max[j] = std::max(col_rad_max[j], Jr[k][j]);
         }
@@ -303,8 +307,14 @@ CDPR_SIMD_CLONES bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& 
         return mbox;
     };
     if (quadratic_) {
-        // f(m) and J(m): the quadratic terms carry the rest, exactly.
-        jacobian_valid_ = tape_->jacobian(centre(), fm_.data(), J_.data(), w, n);
+        // f(m) and J(m), from the coefficients (no tape pass) where they are thin: the
+        // quadratic terms carry the rest, exactly.
+        if (quadratic_->thin) {
+            jacobian_valid_ = quadratic_->at(m_.data(), fm_.data(), Jm_.data(), Jr_.data());
+        } else {
+            jacobian_valid_ = tape_->jacobian(centre(), fm_.data(), J_.data(), w, n);
+            if (jacobian_valid_) split_jacobian();
+        }
         if (!jacobian_valid_) return false;
         slopes_pending_ = true;
         if (excluded_second_order()) {
@@ -325,12 +335,13 @@ CDPR_SIMD_CLONES bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& 
             excluded = true;
             return true;
         }
+        split_jacobian();
     }
 
     // C = mid(J)^-1 in double: any matrix is a valid preconditioner, so no rounding concern.
     double mid[kMaxDim][kMaxDim], C[kMaxDim][kMaxDim];
     for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) mid[i][j] = J_[i * n + j].mid();
+        for (int j = 0; j < n; ++j) mid[i][j] = Jm_[i * n + j];
     if (!invert(mid, C, n)) return false;
     first_order(C, quadratic_.has_value());
 
@@ -396,12 +407,18 @@ CDPR_SIMD_CLONES bool Krawczyk::krawczyk_image(const Box& box, expr::Workspace& 
     return true;
 }
 
-// With the quadratic terms J_ holds J(m) after a step; the slope matrix over the box,
-// S_ej = J_ej(m) + sum_l H_ejl d_l / 2, is made from it only when asked for (the smear bisector).
+// With the quadratic terms J(m) is known after a step (in Jm_, Jr_ where the terms are thin,
+// else in J_ too); the slope matrix over the box, S_ej = J_ej(m) + sum_l H_ejl d_l / 2, is made
+// from it only when asked for (the smear bisector).
 const interval::Interval* Krawczyk::last_jacobian() {
     if (slopes_pending_) {
         slopes_pending_ = false;
         const int n = n_;
+        if (quadratic_->thin)
+            for (int k = 0; k < n * n; ++k)
+                J_[k] = Jm_[k] == 0.0 && Jr_[k] == 0.0
+                            ? Interval(0.0)  // no term reaches it: exactly 0
+                            : Interval(interval::down(Jm_[k] - Jr_[k]), interval::up(Jm_[k] + Jr_[k]));
         for (const QuadraticTerms::Term& t : quadratic_->terms) {
             const Interval c(t.lo, t.hi);
             if (t.j == t.l) {
@@ -430,10 +447,13 @@ Krawczyk::Outcome Krawczyk::step(Box& box, expr::Workspace& w) {
     // The slopes are kept for the bisector (last_jacobian).
     if (!inside) return Outcome::Unknown;
     const auto slopes = J_;
+    const auto slopes_mid = Jm_, slopes_rad = Jr_;
     const auto radii = r_;
     const bool pending = slopes_pending_;
     const bool unique = proves_unique(box, w);
     J_ = slopes;
+    Jm_ = slopes_mid;
+    Jr_ = slopes_rad;
     r_ = radii;
     slopes_pending_ = pending;
     jacobian_valid_ = true;

@@ -9,6 +9,7 @@
 
 #include "cdpr/model/formulation_r1.hpp"
 #include "cdpr/solve/newton_polish.hpp"
+#include "cdpr/solve/quadratic_terms.hpp"
 #include "cdpr/solve/search.hpp"
 #include "cdpr/solve/serial_driver.hpp"
 #include "paper_examples.hpp"
@@ -40,6 +41,11 @@ bool close(const std::array<double, 12>& a, const std::array<double, 12>& b, dou
 TEST_CASE("the paper's solutions satisfy R1 and polish onto nearby exact roots", "[model]") {
     for (int ex : {1, 2}) {
         const model::DgpProblem p(test::paper_example(ex));
+        // R1's coefficients are known to within rounding, so Krawczyk evaluates f(m) and J(m)
+        // from them (quadratic_terms.hpp).
+        const auto q = solve::QuadraticTerms::of(p.system().tape);
+        REQUIRE(q);
+        CHECK(q->thin);
         expr::Workspace w;
         p.system().tape.prepare(w);
         for (const auto& printed : test::paper_solutions(ex)) {

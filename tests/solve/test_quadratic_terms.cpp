@@ -21,9 +21,13 @@ struct RandomQuadratic {
     expr::Graph g;
     std::vector<expr::Expr> eqs;
     std::vector<double> p;
+    bool has_thick = false;  // a constant wider than a point
 };
 
-RandomQuadratic random_quadratic(int n, std::mt19937& rng, bool thick_constants = true) {
+// With `pick`, each thick constant is replaced by one point of it, c + s r with s drawn from
+// pick in [-0.9, 0.9] (the same rng state then gives the same system otherwise): a system whose
+// exact values the thick one's enclosures must hold.
+RandomQuadratic random_quadratic(int n, std::mt19937& rng, bool thick_constants = true, std::mt19937* pick = nullptr) {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     RandomQuadratic s;
     for (int i = 0; i < n; ++i) s.p.push_back(2.0 * u(rng));
@@ -31,6 +35,8 @@ RandomQuadratic random_quadratic(int n, std::mt19937& rng, bool thick_constants 
     for (int i = 0; i < n; ++i) x.push_back(expr::variable(s.g, i));
     auto thick = [&](double c) {  // an enclosure of c, sometimes a wide one
         const double r = thick_constants && u(rng) > 0.5 ? 1e-3 * std::fabs(c) : 0.0;
+        s.has_thick = s.has_thick || r > 0.0;
+        if (pick) return expr::constant(s.g, c + 0.9 * u(*pick) * r);
         return expr::constant(s.g, Interval(c - r, c + r));
     };
     for (int e = 0; e < n; ++e) {
@@ -54,6 +60,16 @@ RandomQuadratic random_quadratic(int n, std::mt19937& rng, bool thick_constants 
         s.eqs.push_back(f);
     }
     return s;
+}
+// QuadraticTerms::at with J as intervals [mid - rad, mid + rad] (outward), exactly [0, 0]
+// where mid and rad are.
+bool at(const solve::QuadraticTerms& q, const double* m, Interval* f, Interval* J) {
+    std::vector<double> mid(q.n * q.n), rad(q.n * q.n);
+    if (!q.at(m, f, mid.data(), rad.data())) return false;
+    for (int k = 0; k < q.n * q.n; ++k)
+        J[k] = mid[k] == 0.0 && rad[k] == 0.0 ? Interval(0.0)
+                                              : Interval(interval::down(mid[k] - rad[k]), interval::up(mid[k] + rad[k]));
+    return true;
 }
 }  // namespace
 
@@ -97,6 +113,104 @@ TEST_CASE("the quadratic terms of a tape are its exact expansion about any centr
                 if (!thick) CHECK(expansion[e].width() < 1e-9 * (1.0 + expansion[e].mag()));
             }
         }
+    }
+}
+
+TEST_CASE("f and J at a point from the coefficients hold the tape's exact values", "[solve]") {
+    const interval::ScopedFpState fp;
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    for (int trial = 0; trial < 60; ++trial) {
+        const int n = 2 + trial % 11;
+        const bool thick = trial % 2 == 1;
+        std::mt19937 same = rng, pick(100 + trial);
+        RandomQuadratic s = random_quadratic(n, rng, thick);
+        RandomQuadratic picked = random_quadratic(n, same, thick, &pick);  // one system in s's constants
+        const expr::Tape t(s.g, s.eqs, n), tp(picked.g, picked.eqs, n);
+        const auto q = solve::QuadraticTerms::of(t);
+        REQUIRE(q);
+        CHECK(q->thin == !s.has_thick);
+        expr::Workspace w;
+        tp.prepare(w);
+        for (int k = 0; k < 20; ++k) {
+            std::vector<double> m(n);
+            Box mb(n);
+            for (int i = 0; i < n; ++i) {
+                // Some coordinates at 0, and some tiny, where products flush to zero.
+                m[i] = k % 5 == 0 && i % 3 == 0 ? 0.0 : k % 7 == 0 ? 1e-160 * u(rng) : u(rng);
+                mb[i] = Interval(m[i]);
+            }
+            std::vector<Interval> f(n), J(n * n), fp_(n), Jp(n * n);
+            REQUIRE(at(*q, m.data(), f.data(), J.data()));
+            REQUIRE(tp.jacobian(mb, fp_.data(), Jp.data(), w, n));
+            for (int e = 0; e < n; ++e) {
+                INFO("trial " << trial << " point " << k << " equation " << e);
+                // Both hold the picked system's exact f(m) and J(m); with thin constants the
+                // enclosures are tight (the terms are O(1-100) here: 1e-11 is ~10^4 of their ulps).
+                CHECK(!interval::intersect(f[e], fp_[e]).is_empty());
+                if (q->thin) CHECK(f[e].width() < 1e-11);
+                for (int j = 0; j < n; ++j) {
+                    CHECK(!interval::intersect(J[e * n + j], Jp[e * n + j]).is_empty());
+                    if (!q->thin) continue;
+                    CHECK(J[e * n + j].width() < 1e-11);
+                    // Exactly 0 where the tape's derivative is: no term reaches that entry.
+                    if (Jp[e * n + j].lo() == 0.0 && Jp[e * n + j].hi() == 0.0)
+                        CHECK((J[e * n + j].lo() == 0.0 && J[e * n + j].hi() == 0.0));
+                }
+            }
+        }
+    }
+}
+
+TEST_CASE("f at a point from the coefficients holds a product that flushes to zero", "[solve][ftz]") {
+    const interval::ScopedFpState fp;  // flush-to-zero on
+    expr::Graph g;
+    const auto x = expr::variable(g, 0), y = expr::variable(g, 1);
+    // 1e300 x y at x = y = 1e-160: x y = 1e-320 flushes to 0, the exact value is 1e-20. (Written
+    // (1e300 x) y, so that the tape's own enclosure of f(0) stays about 2^-1022 wide.)
+    const auto q = solve::QuadraticTerms::of(expr::Tape(g, {(1e300 * x) * y, y - 1.0}, 2));
+    REQUIRE(q);
+    const double m[2] = {1e-160, 1e-160};
+    Interval f[2], J[4];
+    REQUIRE(at(*q, m, f, J));
+    CHECK(f[0].lo() <= 0.99e-20);
+    CHECK(f[0].hi() >= 1.01e-20);
+    CHECK(f[0].hi() < 1e-6);  // and no more than the flushed products' bound
+    CHECK(J[0].contains(1e140));
+    // A square's derivative 2 c x at a subnormal x: 2 x flushes to 0, the exact J is 2e-10.
+    const auto sq = solve::QuadraticTerms::of(expr::Tape(g, {(1e300 * x) * x, y - 1.0}, 2));
+    REQUIRE(sq);
+    const double s[2] = {1e-310, 1.0};
+    REQUIRE(at(*sq, s, f, J));
+    CHECK(J[0].lo() <= 1.99e-10);
+    CHECK(J[0].hi() >= 2.01e-10);
+}
+
+TEST_CASE("f and J at a point from the coefficients hold the exact values where their terms cancel", "[solve]") {
+    const interval::ScopedFpState fp;
+    // (x - a)^2 - L^2 near its root a + L: the expansion about 0, a^2 - L^2 - 2 a x + x^2, adds
+    // terms of 1e6 to a value near 0. The exact values, in long double (x - a is exact: Sterbenz),
+    // must lie in the enclosures.
+    expr::Graph g;
+    const auto x = expr::variable(g, 0), y = expr::variable(g, 1);
+    const double a = 1000.1, L = 0.5;
+    const auto q = solve::QuadraticTerms::of(expr::Tape(g, {sqr(x - a) - L * L, y - 1.0}, 2));
+    REQUIRE(q);
+    CHECK(q->thin);
+    for (const double delta : {0.0, 1e-13, -3e-9, 2e-6, 0.01, -0.7}) {
+        const double m[2] = {a + L + delta, 0.3};
+        Interval f[2], J[4];
+        REQUIRE(at(*q, m, f, J));
+        const long double d = static_cast<long double>(m[0]) - a;
+        const long double exact_f = d * d - static_cast<long double>(L) * L, exact_J = 2 * d;
+        INFO("delta " << delta);
+        CHECK(static_cast<long double>(f[0].lo()) <= exact_f);
+        CHECK(exact_f <= static_cast<long double>(f[0].hi()));
+        CHECK(static_cast<long double>(J[0].lo()) <= exact_J);
+        CHECK(exact_J <= static_cast<long double>(J[0].hi()));
+        CHECK(f[0].width() < 1e-7);  // a few 2^-52 of the terms (4e6 in all) times their count
+        CHECK(f[1].contains(m[1] - 1.0));
+        CHECK((J[1].lo() == 0.0 && J[1].hi() == 0.0));  // f_0 does not depend on y
     }
 }
 

@@ -15,7 +15,8 @@
 // f(m + d) = f(m) + J(m) d + sum c_jl d_j d_l instead (quadratic_terms.hpp), preconditioned term by
 // term: K(X) ⊂ m - C f(m) + (I - C J(m)) d - sum (C c_jl) d_j d_l, with d_j^2 in [0, r_j^2];
 // the slope matrix S(X, m) = J(m) + H d / 2 and J(X) = J(m) + H d come from the same terms,
-// preconditioned too, for Hansen-Sengupta and the uniqueness test.
+// preconditioned too, for Hansen-Sengupta and the uniqueness test; and f(m), J(m) from the
+// coefficients (QuadraticTerms::at) when they are thin.
 // Uses the first num_vars equations of the tape (the square system; any further ones are
 // redundant and left to HC4). All buffers are members: one Krawczyk per thread, no allocation.
 #include <array>
@@ -58,14 +59,21 @@ private:
     bool excluded_first_order() const;
     double radius_product(int j, int l) const;
     bool excluded_second_order() const;
-    // M = I - C J_ and C f(m); then, with the quadratic terms, their part (krawczyk.cpp).
+    // M = I - C J and C f(m); then, with the quadratic terms, their part (krawczyk.cpp).
     void first_order(const double (&C)[interval::kMaxDim][interval::kMaxDim], bool point);
     void second_order(const double (&C)[interval::kMaxDim][interval::kMaxDim], Enclosure enclosure, double* lower,
                       double* upper);
 
+    // Jm_, Jr_ from J_: the midpoint-radius form first_order() and the inverse work on.
+    void split_jacobian();
+
     const expr::Tape* tape_;
     int n_;
     std::array<interval::Interval, interval::kMaxDim * interval::kMaxDim> J_{};
+    // J in midpoint-radius form (J in [Jm_ - Jr_, Jm_ + Jr_]); with thin quadratic terms only
+    // these hold J(m) (from QuadraticTerms::at), and J_ is made from them on demand
+    // (last_jacobian); on the tape's paths they are split from J_.
+    std::array<double, interval::kMaxDim * interval::kMaxDim> Jm_{}, Jr_{};
     // M = I - C J(X): its entries' magnitudes, and M_ii (1 - M_ii: Hansen-Sengupta's divisors).
     std::array<double, interval::kMaxDim * interval::kMaxDim> M_mag_{};
     std::array<interval::Interval, interval::kMaxDim> fX_{}, fm_{}, K_{}, Cf_{}, H_{}, M_diag_{};
@@ -73,7 +81,7 @@ private:
     std::optional<QuadraticTerms> quadratic_;
     // Per pair p and row i of C (at p * kMaxDim + i): bounds of |Q_ip|, max(Q_ip, 0), max(-Q_ip, 0).
     std::vector<double> Q_mag_, Q_pos_, Q_neg_;
-    bool slopes_pending_ = false;  // J_ holds J(m): last_jacobian() widens it to S(X, m)
+    bool slopes_pending_ = false;  // Jm_, Jr_ hold J(m): last_jacobian() makes S(X, m) in J_
     bool hansen_sengupta_ = true;
     std::array<double, interval::kMaxDim> m_{};
     bool jacobian_valid_ = false;
