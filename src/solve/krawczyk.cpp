@@ -40,19 +40,17 @@ CDPR_SIMD_CLONES bool invert(double (&a)[kMaxDim][kMaxDim], double (&inv)[kMaxDi
                 std::swap(a[p][j], a[c][j]);
                 std::swap(inv[p][j], inv[c][j]);
             }
+        // Columns up to c of `a` are never read again (the pivots look below the diagonal of
+        // the columns to come): only those after c are updated.
         const double d = 1.0 / a[c][c];
-        for (int j = 0; j < n; ++j) {
-            a[c][j] *= d;
-            inv[c][j] *= d;
-        }
+        for (int j = c + 1; j < n; ++j) a[c][j] *= d;
+        for (int j = 0; j < n; ++j) inv[c][j] *= d;
         for (int r = 0; r < n; ++r) {
             if (r == c) continue;
             const double f = a[r][c];
             if (f == 0.0) continue;
-            for (int j = 0; j < n; ++j) {
-                a[r][j] -= f * a[c][j];
-                inv[r][j] -= f * inv[c][j];
-            }
+            for (int j = c + 1; j < n; ++j) a[r][j] -= f * a[c][j];
+            for (int j = 0; j < n; ++j) inv[r][j] -= f * inv[c][j];
         }
     }
     return true;
