@@ -40,8 +40,8 @@ CDPR_SIMD_CLONES bool invert(double (&a)[kMaxDim][kMaxDim], double (&inv)[kMaxDi
                 std::swap(a[p][j], a[c][j]);
                 std::swap(inv[p][j], inv[c][j]);
             }
-        // Columns up to c of `a` are never read again (the pivots look below the diagonal of
-        // the columns to come): only those after c are updated.
+        // Later steps read only the columns of `a` after c (their pivots, factors and updates):
+        // only those are updated.
         const double d = 1.0 / a[c][c];
         for (int j = c + 1; j < n; ++j) a[c][j] *= d;
         for (int j = 0; j < n; ++j) inv[c][j] *= d;

@@ -21,8 +21,9 @@ Search::Search(const System& system, const SearchOptions& options)
       newton_(system.tape) {
     system.tape.prepare(w_);
     for (int i = 0; i < system.num_vars(); ++i) {
-        const double w = system.domain[i].width();
+        const double w = system.domain[i].width(), mag = system.domain[i].mag();
         inverse_domain_width_[i] = w > 0.0 && std::isfinite(w) ? 1.0 / w : 1.0;
+        domain_exponent_[i] = mag > 0.0 && std::isfinite(mag) ? std::ilogb(mag) : 0;
     }
 }
 
@@ -106,14 +107,15 @@ void Search::tighten(Box e, Solution& s, SearchStats& stats) {
 }
 
 // A box on a grid that depends on the root alone: side 32 g around the point rounded to a
-// multiple of g = 2^(ilogb(max(|x|, 1)) - bits) (the canonical frame's units, metres and |load|,
-// make 1 a size). The point moves in its last bits with the box the root was found in; rounded
-// to g it does not, unless it lies that close to the middle between two multiples (odds about
-// 2^(bits - 52) per coordinate).
-Box Search::canonical_box(const std::vector<double>& point, int bits) {
+// multiple of g = 2^(e_i - bits), e_i the exponent of the variable's domain (its magnitude, or 1
+// where unbounded: the canonical frame's units, metres and |load|, make 1 a size), fixed for
+// the problem so that a point near a power of two changes nothing. The point moves in its last
+// bits with the box the root was found in; rounded to g it does not, unless it lies that close
+// to the middle between two multiples (odds about 2^(bits - 52) |x| / 2^e_i per coordinate).
+Box Search::canonical_box(const std::vector<double>& point, int bits) const {
     Box c(point.size());
     for (std::size_t i = 0; i < point.size(); ++i) {
-        const double g = std::ldexp(1.0, std::ilogb(std::max(std::fabs(point[i]), 1.0)) - bits);
+        const double g = std::ldexp(1.0, domain_exponent_[i] - bits);
         const double m = std::nearbyint(point[i] / g) * g;
         c[i] = {m - 16.0 * g, m + 16.0 * g};
     }
@@ -133,13 +135,23 @@ Solution Search::certify(const Box& box, SearchStats& stats) {
     // the root alone, when one holds this enclosure and is proved to hold one root. Coarse cells
     // first (the rounding's tie is then least likely), finer ones for roots whose unique region is
     // small; where none is proved the root keeps the enclosure of the box it was found in.
+    // A root found in a box of the domain lies in the domain: the enclosure from the grid's box
+    // is cut back to it (a root found by epsilon-inflation may lie just outside).
     for (const int bits : {20, 28, 36}) {
         const Box c = canonical_box(s.point, bits);
         if (!s.enclosure.subset_of(c)) continue;
         ++stats.newton_steps;
         if (!newton_.proves_unique(c, w_)) continue;
         tighten(c, s, stats);
-        if (c.max_width() > s.unique_region.max_width()) s.unique_region = c;
+        if (box.subset_of(system_->domain)) {
+            s.enclosure = interval::intersect(s.enclosure, system_->domain);
+            for (std::size_t i = 0; i < s.point.size(); ++i)
+                s.point[i] = std::clamp(s.point[i], s.enclosure[i].lo(), s.enclosure[i].hi());
+            s.residual = max_residual(system_->tape, s.point, w_);
+        }
+        // The unique region holds the enclosure (the found box may not: the grid's box need not
+        // lie inside it).
+        if (c.max_width() > s.unique_region.max_width() || !s.enclosure.subset_of(s.unique_region)) s.unique_region = c;
         break;
     }
 

@@ -132,8 +132,8 @@ TEST_CASE("a certified root has the same bits whichever box it is found in", "[m
         solve::Search whole(sys, {});
         const auto all = whole.run(sys.domain);
         REQUIRE(all.residual.empty());
-        std::mt19937 rng(which);
-        std::uniform_real_distribution<double> u(0.05, 1.0);
+        std::mt19937_64 rng(which);
+        auto unit = [&] { return 0.05 + 0.95 * static_cast<double>(rng() >> 11) * 0x1p-53; };
         int searched = 0;
         for (const auto& sol : all.solutions) {
             REQUIRE(sol.status == solve::SolutionStatus::Certified);
@@ -142,7 +142,8 @@ TEST_CASE("a certified root has the same bits whichever box it is found in", "[m
                     interval::Box box(sys.num_vars());
                     for (int i = 0; i < sys.num_vars(); ++i) {
                         const double x = sol.point[i], r = size * (1.0 + std::fabs(x));
-                        box[i] = interval::intersect(interval::Interval(x - r * u(rng), x + r * u(rng)), sys.domain[i]);
+                        const double below = unit(), above = unit();
+                        box[i] = interval::intersect(interval::Interval(x - r * below, x + r * above), sys.domain[i]);
                     }
                     solve::Search part(sys, {});
                     const auto found = part.run(box);
@@ -150,6 +151,8 @@ TEST_CASE("a certified root has the same bits whichever box it is found in", "[m
                         if (!f.enclosure.intersects(sol.enclosure)) continue;
                         ++searched;
                         CHECK(f.point == sol.point);  // bit for bit
+                        CHECK(f.residual == sol.residual);
+                        CHECK(f.enclosure.subset_of(f.unique_region));
                         for (int i = 0; i < sys.num_vars(); ++i) {
                             CHECK(f.enclosure[i].lo() == sol.enclosure[i].lo());
                             CHECK(f.enclosure[i].hi() == sol.enclosure[i].hi());

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "cdpr/solve/newton_polish.hpp"
 #include "cdpr/solve/search.hpp"
@@ -171,6 +172,46 @@ TEST_CASE("a certified solution's unique region holds that solution only", "[sol
         const auto r = inner.run(sol.unique_region);
         CHECK(r.solutions.size() == 1);
     }
+}
+
+TEST_CASE("a root an ulp below a power of two has the same bits whichever box it is found in", "[solve]") {
+    // Another rank count, bisections-per-job or a resume splits the domain otherwise. Here the
+    // enclosures the boxes give differ in their last bits until they are tightened again from a
+    // box that depends on the root alone; the root (x = 2 - 2^-52, y = 1.3) lies where a grid
+    // scaled by the point's own exponent would change.
+    const double c1 = 4.0 + 2.0 * 1.3 - 0x1p-50, c2 = 1.3 * 1.3 - 2.0 * 1.3 / 3.0;
+    const solve::System s = two_unknowns(5.0, [&](auto x, auto y) {
+        return std::vector<expr::Expr>{sqr(x) + x * y - c1, sqr(y) - x * y / 3.0 - c2};
+    });
+    solve::Search whole(s, {});
+    const auto all = whole.run(s.domain);
+    REQUIRE(!all.solutions.empty());
+    std::mt19937_64 rng(7);
+    auto unit = [&] { return 0.05 + 0.95 * static_cast<double>(rng() >> 11) * 0x1p-53; };
+    int found_again = 0;
+    for (const auto& sol : all.solutions) {
+        REQUIRE(sol.status == solve::SolutionStatus::Certified);
+        for (const double size : {1e-12, 1e-9, 1e-6, 1e-3, 1e-1})
+            for (int k = 0; k < 8; ++k) {
+                Box box(2);
+                for (int i = 0; i < 2; ++i) {
+                    const double below = unit(), above = unit(), r = size * std::fabs(sol.point[i]);
+                    box[i] = {sol.point[i] - r * below, sol.point[i] + r * above};
+                }
+                solve::Search part(s, {});
+                for (const auto& f : part.run(box).solutions) {
+                    ++found_again;
+                    CHECK(f.point == sol.point);  // bit for bit
+                    CHECK(f.residual == sol.residual);
+                    CHECK(f.enclosure.subset_of(f.unique_region));
+                    for (int i = 0; i < 2; ++i) {
+                        CHECK(f.enclosure[i].lo() == sol.enclosure[i].lo());
+                        CHECK(f.enclosure[i].hi() == sol.enclosure[i].hi());
+                    }
+                }
+            }
+    }
+    CHECK(found_again == static_cast<int>(all.solutions.size()) * 5 * 8);
 }
 
 #if defined(__SSE__) || defined(__x86_64__)

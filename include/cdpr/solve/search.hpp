@@ -38,7 +38,7 @@ private:
     bool contract(interval::Box& box, SearchStats& stats, bool& unique);
     Solution certify(const interval::Box& box, SearchStats& stats);
     void tighten(interval::Box e, Solution& s, SearchStats& stats);
-    static interval::Box canonical_box(const std::vector<double>& point, int bits);
+    interval::Box canonical_box(const std::vector<double>& point, int bits) const;
     double size_of(const interval::Box& box) const;
     bool worth_splitting(const interval::Box& box, std::size_t k) const;
     bool is_small(const interval::Box& box) const;  // no variable is worth splitting
@@ -51,6 +51,7 @@ private:
     Krawczyk newton_;
     expr::Workspace w_;
     double inverse_domain_width_[interval::kMaxDim];
+    int domain_exponent_[interval::kMaxDim];  // of the domain's magnitude, for canonical_box
 };
 
 }  // namespace cdpr::solve
