@@ -23,7 +23,9 @@ Search::Search(const System& system, const SearchOptions& options)
     for (int i = 0; i < system.num_vars(); ++i) {
         const double w = system.domain[i].width(), mag = system.domain[i].mag();
         inverse_domain_width_[i] = w > 0.0 && std::isfinite(w) ? 1.0 / w : 1.0;
-        domain_exponent_[i] = mag > 0.0 && std::isfinite(mag) ? std::ilogb(mag) : 0;
+        // At most 2^10: a huge cap (tension_max = 1e300) would make every grid box too wide to
+        // prove anything in.
+        domain_exponent_[i] = mag > 0.0 && std::isfinite(mag) ? std::min(std::ilogb(mag), 10) : 0;
     }
 }
 
@@ -107,11 +109,12 @@ void Search::tighten(Box e, Solution& s, SearchStats& stats) {
 }
 
 // A box on a grid that depends on the root alone: side 32 g around the point rounded to a
-// multiple of g = 2^(e_i - bits), e_i the exponent of the variable's domain (its magnitude, or 1
-// where unbounded: the canonical frame's units, metres and |load|, make 1 a size), fixed for
-// the problem so that a point near a power of two changes nothing. The point moves in its last
-// bits with the box the root was found in; rounded to g it does not, unless it lies that close
-// to the middle between two multiples (odds about 2^(bits - 52) |x| / 2^e_i per coordinate).
+// multiple of g = 2^(e_i - bits), e_i the exponent of the variable's domain magnitude (0 where
+// unbounded: the canonical frame's units, metres and |load|, make 1 a size; at most 10), fixed
+// for the problem so that a point near a power of two changes nothing. The point moves in its
+// last bits with the box the root was found in; rounded to g it does not, unless it lies that
+// close to the middle between two multiples (odds about 2^(bits - 52) |x| / 2^e_i per
+// coordinate). Where g underflows to 0 or m overflows, the box is not finite and proves nothing.
 Box Search::canonical_box(const std::vector<double>& point, int bits) const {
     Box c(point.size());
     for (std::size_t i = 0; i < point.size(); ++i) {
@@ -134,23 +137,18 @@ Solution Search::certify(const Box& box, SearchStats& stats) {
     // the instance) must be reported with the same bits: tighten again from a box that depends on
     // the root alone, when one holds this enclosure and is proved to hold one root. Coarse cells
     // first (the rounding's tie is then least likely), finer ones for roots whose unique region is
-    // small; where none is proved the root keeps the enclosure of the box it was found in.
-    // A root found in a box of the domain lies in the domain: the enclosure from the grid's box
-    // is cut back to it (a root found by epsilon-inflation may lie just outside).
+    // small; where none is proved the root keeps the enclosure of the box it was found in. The
+    // new enclosure is not cut back to the domain, which would depend on the box again (a root
+    // certified by epsilon-inflation may lie outside it): it may reach beyond a bound by its
+    // width, which the report's boundary flags show.
     for (const int bits : {20, 28, 36}) {
         const Box c = canonical_box(s.point, bits);
         if (!s.enclosure.subset_of(c)) continue;
         ++stats.newton_steps;
         if (!newton_.proves_unique(c, w_)) continue;
         tighten(c, s, stats);
-        if (box.subset_of(system_->domain)) {
-            s.enclosure = interval::intersect(s.enclosure, system_->domain);
-            for (std::size_t i = 0; i < s.point.size(); ++i)
-                s.point[i] = std::clamp(s.point[i], s.enclosure[i].lo(), s.enclosure[i].hi());
-            s.residual = max_residual(system_->tape, s.point, w_);
-        }
-        // The unique region holds the enclosure (the found box may not: the grid's box need not
-        // lie inside it).
+        // The unique region holds the enclosure: the found box may not, as the enclosure from
+        // the grid's box need not lie inside the found box.
         if (c.max_width() > s.unique_region.max_width() || !s.enclosure.subset_of(s.unique_region)) s.unique_region = c;
         break;
     }

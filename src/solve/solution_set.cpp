@@ -17,7 +17,9 @@ void SolutionSet::add(const Solution& s) {
         for (Solution& t : certified_) {
             if (!same_certified(s, t)) continue;
             if (s.enclosure.max_width() < t.enclosure.max_width()) {
-                const Box wider = t.unique_region.max_width() > s.unique_region.max_width() ? t.unique_region : s.unique_region;
+                // t's region may be the wider, but it must hold s's enclosure too.
+                const bool take_t = t.unique_region.max_width() > s.unique_region.max_width() && s.enclosure.subset_of(t.unique_region);
+                const Box wider = take_t ? t.unique_region : s.unique_region;
                 t = s;
                 t.unique_region = wider;
             }

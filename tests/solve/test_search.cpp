@@ -177,8 +177,8 @@ TEST_CASE("a certified solution's unique region holds that solution only", "[sol
 TEST_CASE("a root an ulp below a power of two has the same bits whichever box it is found in", "[solve]") {
     // Another rank count, bisections-per-job or a resume splits the domain otherwise. Here the
     // enclosures the boxes give differ in their last bits until they are tightened again from a
-    // box that depends on the root alone; the root (x = 2 - 2^-52, y = 1.3) lies where a grid
-    // scaled by the point's own exponent would change.
+    // box that depends on the root alone; the root (x within an ulp below 2, y = 1.3) lies where a
+    // grid scaled by the point's own exponent would change.
     const double c1 = 4.0 + 2.0 * 1.3 - 0x1p-50, c2 = 1.3 * 1.3 - 2.0 * 1.3 / 3.0;
     const solve::System s = two_unknowns(5.0, [&](auto x, auto y) {
         return std::vector<expr::Expr>{sqr(x) + x * y - c1, sqr(y) - x * y / 3.0 - c2};
