@@ -12,6 +12,7 @@
 #include "cdpr/solve/quadratic_terms.hpp"
 #include "cdpr/solve/search.hpp"
 #include "cdpr/solve/serial_driver.hpp"
+#include "../solve/same_bits_around.hpp"
 #include "paper_examples.hpp"
 
 using namespace cdpr;
@@ -124,44 +125,14 @@ TEST_CASE("Example 2 returns exactly its 5 equilibria, all certified", "[model][
 }
 
 TEST_CASE("a certified root has the same bits whichever box it is found in", "[model]") {
-    // Another rank count, a resumed run or another bisections-per-job splits the domain otherwise:
-    // the files must not change. Search boxes of many sizes and offsets around each root.
     for (const int which : {1, 2}) {
         const model::DgpProblem p(test::paper_example(which));
         const solve::System& sys = p.system();
         solve::Search whole(sys, {});
         const auto all = whole.run(sys.domain);
         REQUIRE(all.residual.empty());
-        std::mt19937_64 rng(which);
-        auto unit = [&] { return 0.05 + 0.95 * static_cast<double>(rng() >> 11) * 0x1p-53; };
-        int searched = 0;
-        for (const auto& sol : all.solutions) {
-            REQUIRE(sol.status == solve::SolutionStatus::Certified);
-            for (const double size : {1e-9, 1e-6, 1e-4, 1e-2}) {
-                for (int k = 0; k < 4; ++k) {
-                    interval::Box box(sys.num_vars());
-                    for (int i = 0; i < sys.num_vars(); ++i) {
-                        const double x = sol.point[i], r = size * (1.0 + std::fabs(x));
-                        const double below = unit(), above = unit();
-                        box[i] = interval::intersect(interval::Interval(x - r * below, x + r * above), sys.domain[i]);
-                    }
-                    solve::Search part(sys, {});
-                    const auto found = part.run(box);
-                    for (const auto& f : found.solutions) {
-                        if (!f.enclosure.intersects(sol.enclosure)) continue;
-                        ++searched;
-                        CHECK(f.point == sol.point);  // bit for bit
-                        CHECK(f.residual == sol.residual);
-                        CHECK(f.enclosure.subset_of(f.unique_region));
-                        for (int i = 0; i < sys.num_vars(); ++i) {
-                            CHECK(f.enclosure[i].lo() == sol.enclosure[i].lo());
-                            CHECK(f.enclosure[i].hi() == sol.enclosure[i].hi());
-                        }
-                    }
-                }
-            }
-        }
-        CHECK(searched == static_cast<int>(all.solutions.size()) * 16);
+        const int found = test::check_same_bits_around(sys, all.solutions, {1e-9, 1e-6, 1e-4, 1e-2}, 4, which);
+        CHECK(found == static_cast<int>(all.solutions.size()) * 16);
     }
 }
 

@@ -4,12 +4,12 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <random>
 
 #include "cdpr/solve/newton_polish.hpp"
 #include "cdpr/solve/search.hpp"
 #include "cdpr/solve/serial_driver.hpp"
 #include "cdpr/solve/volume_share.hpp"
+#include "same_bits_around.hpp"
 
 #include <cfenv>
 #if defined(__SSE__) || defined(__x86_64__)
@@ -175,10 +175,9 @@ TEST_CASE("a certified solution's unique region holds that solution only", "[sol
 }
 
 TEST_CASE("a root an ulp below a power of two has the same bits whichever box it is found in", "[solve]") {
-    // Another rank count, bisections-per-job or a resume splits the domain otherwise. Here the
-    // enclosures the boxes give differ in their last bits until they are tightened again from a
-    // box that depends on the root alone; the root (x within an ulp below 2, y = 1.3) lies where a
-    // grid scaled by the point's own exponent would change.
+    // The enclosures the boxes give differ in their last bits until they are tightened again from
+    // a box that depends on the root alone; the root (x within an ulp below 2, y = 1.3) lies where
+    // a grid scaled by the point's own exponent would change.
     const double c1 = 4.0 + 2.0 * 1.3 - 0x1p-50, c2 = 1.3 * 1.3 - 2.0 * 1.3 / 3.0;
     const solve::System s = two_unknowns(5.0, [&](auto x, auto y) {
         return std::vector<expr::Expr>{sqr(x) + x * y - c1, sqr(y) - x * y / 3.0 - c2};
@@ -186,32 +185,8 @@ TEST_CASE("a root an ulp below a power of two has the same bits whichever box it
     solve::Search whole(s, {});
     const auto all = whole.run(s.domain);
     REQUIRE(!all.solutions.empty());
-    std::mt19937_64 rng(7);
-    auto unit = [&] { return 0.05 + 0.95 * static_cast<double>(rng() >> 11) * 0x1p-53; };
-    int found_again = 0;
-    for (const auto& sol : all.solutions) {
-        REQUIRE(sol.status == solve::SolutionStatus::Certified);
-        for (const double size : {1e-12, 1e-9, 1e-6, 1e-3, 1e-1})
-            for (int k = 0; k < 8; ++k) {
-                Box box(2);
-                for (int i = 0; i < 2; ++i) {
-                    const double below = unit(), above = unit(), r = size * std::fabs(sol.point[i]);
-                    box[i] = {sol.point[i] - r * below, sol.point[i] + r * above};
-                }
-                solve::Search part(s, {});
-                for (const auto& f : part.run(box).solutions) {
-                    ++found_again;
-                    CHECK(f.point == sol.point);  // bit for bit
-                    CHECK(f.residual == sol.residual);
-                    CHECK(f.enclosure.subset_of(f.unique_region));
-                    for (int i = 0; i < 2; ++i) {
-                        CHECK(f.enclosure[i].lo() == sol.enclosure[i].lo());
-                        CHECK(f.enclosure[i].hi() == sol.enclosure[i].hi());
-                    }
-                }
-            }
-    }
-    CHECK(found_again == static_cast<int>(all.solutions.size()) * 5 * 8);
+    const int found = test::check_same_bits_around(s, all.solutions, {1e-12, 1e-9, 1e-6, 1e-3, 1e-1}, 8, 7);
+    CHECK(found == static_cast<int>(all.solutions.size()) * 5 * 8);
 }
 
 #if defined(__SSE__) || defined(__x86_64__)
