@@ -28,7 +28,7 @@ add_subdirectory(e2e)
 add_subdirectory(install)
 cdpr_unit_tests(solve solve/test_search.cpp solve/test_solution_set.cpp solve/test_krawczyk.cpp
                 solve/test_quadratic_terms.cpp)
-cdpr_unit_tests(model model/test_units.cpp model/test_input_frame_check.cpp model/test_r1.cpp model/test_known_equilibrium.cpp model/test_stability.cpp model/test_formulations.cpp model/test_tension_filter.cpp model/test_homogeneous_newton.cpp model/test_tension_direction_filter.cpp model/test_two_taut.cpp model/test_one_taut_families.cpp model/test_path_links.cpp)
+cdpr_unit_tests(model model/test_units.cpp model/test_input_frame_check.cpp model/test_r1.cpp model/test_known_equilibrium.cpp model/test_stability.cpp model/test_formulations.cpp model/test_pose_filter.cpp model/test_tension_filter.cpp model/test_homogeneous_newton.cpp model/test_tension_direction_filter.cpp model/test_two_taut.cpp model/test_one_taut_families.cpp model/test_path_links.cpp)
 cdpr_unit_tests(parallel parallel/test_job_coverage.cpp parallel/test_checkpoint.cpp)
 target_link_libraries(test_parallel PRIVATE Boost::serialization)
 

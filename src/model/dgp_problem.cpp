@@ -212,7 +212,8 @@ DgpProblem::DgpProblem(const ProblemSpec& spec)
     } else {
         // The pose unknowns only; the tensions enter through the filter, over the same range as R1's.
         system_ = build_system(f, robot_, searched_box(spec_, canonical), spec.redundant_equations, spec.r2_tensions);
-        system_.box_filter = PoseBoxFilter(robot_, {canonical[9], canonical[10], canonical[11]}, spec.pose_filter);
+        system_.box_filter = PoseBoxFilter(robot_, {canonical[9], canonical[10], canonical[11]}, spec.pose_filter,
+                                           f == Formulation::R2 && spec.r2_tensions == R2Tensions::Forces);
     }
     const std::vector<std::string>& hc4 =
         spec.hc4_equations.empty() ? default_hc4_equations(f, spec.redundant_equations, spec.r2_tensions) : spec.hc4_equations;

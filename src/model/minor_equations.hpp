@@ -104,4 +104,16 @@ std::array<T, 3> r2_force_equations(const CanonicalRobot& r, const T* y, Lift li
     return {m2[0] * n2 + m3[0] * n3 - gy * det, m2[1] * n2 + m3[1] * n3 + gx * det, m2[2] * n2 + m3[2] * n3};
 }
 
+// det A of the force rows (10a)-(10c), A = [c1 c2 c3]: where it does not vanish, R2's cleared
+// equations (11d)-(11f) are the equilibrium equations with the tensions t = Q n / det A; their
+// extra roots lie where it does (the cables coplanar).
+template <class T, class Lift>
+T force_rows_determinant(const CanonicalRobot& r, const T* y, Lift lift) {
+    T c[3][3];
+    for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) c[i][k] = y[3 * i + k] - lift(r.a[i](k));
+    auto cross_z = [&](int i, int j) { return c[i][0] * c[j][1] - c[i][1] * c[j][0]; };
+    return c[0][2] * cross_z(1, 2) + c[1][2] * cross_z(2, 0) + c[2][2] * cross_z(0, 1);
+}
+
 }  // namespace cdpr::model::detail

@@ -4,6 +4,7 @@
 #include "cdpr/model/formulation_r1.hpp"
 #include "cdpr/model/tension_filter.hpp"
 #include "cdpr/solve/hc4_contractor.hpp"
+#include "minor_equations.hpp"
 
 namespace cdpr::model {
 
@@ -17,9 +18,16 @@ struct PoseBoxFilter::Equilibrium {
         : r1(build_r1(robot, domain)), hc4(r1.tape, {6, 7, 8, 9, 10, 11}, kFilterHc4Ratio) {}
 };
 
-PoseBoxFilter::PoseBoxFilter(const CanonicalRobot& robot, const std::array<Interval, 3>& tension_range, PoseFilter kind)
-    : robot_(robot), range_(tension_range), directions_(robot) {
+PoseBoxFilter::PoseBoxFilter(const CanonicalRobot& robot, const std::array<Interval, 3>& tension_range, PoseFilter kind,
+                             bool only_where_singular)
+    : robot_(robot), range_(tension_range), directions_(robot), only_where_singular_(only_where_singular) {
     if (kind == PoseFilter::Equilibrium) equilibrium_ = std::make_shared<const Equilibrium>(robot, Box(12));
+}
+
+bool PoseBoxFilter::forces_may_be_singular(const Box& y) const {
+    Interval pose[9];
+    for (int i = 0; i < 9; ++i) pose[i] = y[i];
+    return detail::force_rows_determinant<Interval>(robot_, pose, [](double c) { return Interval(c); }).contains_zero();
 }
 
 solve::FilterResult PoseBoxFilter::operator()(Box& pose) const {
@@ -33,6 +41,10 @@ solve::FilterResult PoseBoxFilter::operator()(Box& pose) const {
         for (int i = 0; i < 9; ++i) pose[i] = y[i];
     }
     if (!equilibrium_) return fit;
+    if (only_where_singular_ && !forces_may_be_singular(y)) {
+        for (int i = 0; i < 9; ++i) pose[i] = y[i];
+        return fit;
+    }
     // One workspace per thread: the filter is const and may be shared by several searches.
     thread_local expr::Workspace w;
     const expr::Tape& tape = equilibrium_->r1.tape;

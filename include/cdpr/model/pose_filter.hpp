@@ -5,13 +5,15 @@
 //    of the box can balance, from the force rows (10a)-(10c) (enclose_tensions); when none can,
 //    some tension is certainly negative or above its bound for every pose: the box is discarded;
 // 2. (Equilibrium, the default) HC4 of R1's six equilibrium equations (10a)-(10f) over the box
-//    times those tensions, which narrows the pose and may prove the box empty.
-// Sound: an equilibrium with tensions in range, in the box, satisfies both. Where the tension
-// system is singular step 1 narrows nothing, and the box is kept unless step 2 empties it.
-// Step 2 costs about 40 % more per box and prunes what the minors of R2 and R3 cannot (docs/performance.md
-// "Formulations"): on Example 2, R3 494,119 -> 44,607 boxes, and R2, which with step 1 alone does
-// not finish (its cleared equations vanish on whole curves where the tension system is
-// singular), 54,615; on Example 1 it saves few boxes (R3 356,895 -> 330,903) and costs 0.5-0.7 s.
+//    times those tensions, which narrows the pose and may prove the box empty. For R2 with the
+//    force rows only where det A of those rows may vanish on the box: elsewhere R2's cleared
+//    equations are the equilibrium equations (minor_equations.hpp), their extra roots lie where it
+//    vanishes, and the step pruned too little to pay (docs/performance.md "Formulations").
+// Sound: an equilibrium with tensions in range, in the box, satisfies both, and skipping step 2
+// only keeps more. Where the tension system is singular step 1 narrows nothing, and the box is
+// kept unless step 2 empties it.
+// Step 2 prunes what the minors of R2 and R3 cannot: with step 1 alone R2 does not finish
+// Example 2 (its cleared equations vanish on whole curves where the tension system is singular).
 // solver.tension_filter chooses (PoseFilter).
 #include <array>
 #include <memory>
@@ -27,7 +29,10 @@ enum class PoseFilter { Tensions, Equilibrium };
 
 class PoseBoxFilter {
 public:
-    PoseBoxFilter(const CanonicalRobot& robot, const std::array<interval::Interval, 3>& tension_range, PoseFilter kind);
+    // `only_where_singular` (R2 with the force rows): step 2 only on boxes where det A of the force
+    // rows may vanish.
+    PoseBoxFilter(const CanonicalRobot& robot, const std::array<interval::Interval, 3>& tension_range, PoseFilter kind,
+                  bool only_where_singular = false);
     // Narrows the pose box (9 intervals); Empty (or EmptyBeyondCap, tension_filter.hpp) when it
     // holds no equilibrium with tensions in range.
     solve::FilterResult operator()(interval::Box& pose) const;
@@ -38,6 +43,9 @@ private:
     std::array<interval::Interval, 3> range_;
     TensionDirectionFilter directions_;  // for a box whose tensions stay unbounded (no cap)
     std::shared_ptr<const Equilibrium> equilibrium_;  // null for PoseFilter::Tensions; shared by copies
+    bool only_where_singular_ = false;
+    // Whether det A of the force rows may vanish on the pose box (its enclosure holds 0).
+    bool forces_may_be_singular(const interval::Box& pose) const;
 };
 
 }  // namespace cdpr::model
