@@ -1,7 +1,8 @@
 #pragma once
-// Private to model/: the tension-free equations of R2 and R3, for a numeric type T (expr::Expr or
-// double). All of them are minors of M(P) (Eq. 4), so they vanish at every equilibrium, whatever
-// its tensions; each formulation uses three and may add the others as redundant equations.
+// Private to model/: the tension-free equations of R2 and R3, for a numeric type T (expr::Expr,
+// double or Interval). All of them are minors of M(P) (Eq. 4), so they vanish at every
+// equilibrium, whatever its tensions; each formulation uses three and may add the others as
+// redundant equations. Also the force rows' adjugate and determinant, which R2's are built from.
 //
 // Notation (canonical frame, a1 = 0 exactly): c_i = b_i - a_i, the direction of cable i;
 // m_i(P) = (a_i - P) x (b_i - P), the moment about P of cable i's line (up to its tension);
@@ -80,40 +81,44 @@ std::array<T, 3> r2_paper_equations(const CanonicalRobot& r, const T* y, Lift li
             m2[2] * N2 + m3[2] * N3};
 }
 
-// The force rows (10a)-(10c) instead: A t = Q e_z with A = [c1 c2 c3], so t_i = Q n_i / det A
-// with n = ((c2 x c3)_z, (c3 x c1)_z, (c1 x c2)_z) (A's adjugate times e_z) and
-// det A = sum_i c_iz n_i, singular only where the three cables are coplanar. Into the moment rows
-// (10d)-(10f) (about A1, so m_1 = 0), times det A / Q:
-//   (11d)  m2x n2 + m3x n3 - g_y det A = 0
-//   (11e)  m2y n2 + m3y n3 + g_x det A = 0
-//   (11f)  m2z n2 + m3z n3 = 0
-// of degree 5, 5, 3. They vanish together where n = 0 (and so det A = 0): where the three cables
-// project onto parallel lines of the horizontal plane.
+// The force rows (10a)-(10c): A t = Q e_z with A = [c1 c2 c3], so t_i = Q n_i / det A with
+// n = ((c2 x c3)_z, (c3 x c1)_z, (c1 x c2)_z) (A's adjugate times e_z) and det A = sum_i c_iz n_i,
+// singular only where the three cable directions are parallel to one plane.
+template <class T>
+struct ForceRows {
+    T n[3];
+    T det;
+};
+
 template <class T, class Lift>
-std::array<T, 3> r2_force_equations(const CanonicalRobot& r, const T* y, Lift lift) {
+ForceRows<T> force_rows_adjugate(const CanonicalRobot& r, const T* y, Lift lift) {
     T c[3][3];
     for (int i = 0; i < 3; ++i)
         for (int k = 0; k < 3; ++k) c[i][k] = y[3 * i + k] - lift(r.a[i](k));
     auto cross_z = [&](int i, int j) { return c[i][0] * c[j][1] - c[i][1] * c[j][0]; };
-    const T n1 = cross_z(1, 2), n2 = cross_z(2, 0), n3 = cross_z(0, 1);
-    const T det = c[0][2] * n1 + c[1][2] * n2 + c[2][2] * n3;
+    ForceRows<T> f{{cross_z(1, 2), cross_z(2, 0), cross_z(0, 1)}, T{}};
+    f.det = c[0][2] * f.n[0] + c[1][2] * f.n[1] + c[2][2] * f.n[2];
+    return f;
+}
+
+// R2 with the force rows: t into the moment rows (10d)-(10f) (about A1, so m_1 = 0), times
+// det A / Q:
+//   (11d)  m2x n2 + m3x n3 - g_y det A = 0
+//   (11e)  m2y n2 + m3y n3 + g_x det A = 0
+//   (11f)  m2z n2 + m3z n3 = 0
+// of degree 5, 5, 3. Where det A does not vanish they are the equilibrium equations with
+// t = Q n / det A; their extra roots lie where it does, among them the curves where n = 0: where
+// the three cables project onto parallel lines of the horizontal plane (pose_filter.hpp skips
+// its equilibrium step on boxes where det A keeps one sign).
+template <class T, class Lift>
+std::array<T, 3> r2_force_equations(const CanonicalRobot& r, const T* y, Lift lift) {
+    const ForceRows<T> f = force_rows_adjugate<T>(r, y, lift);
+    const T &n2 = f.n[1], &n3 = f.n[2], &det = f.det;
     const Vec3 origin = Vec3::Zero();
     const std::array<T, 3> m2 = line_moment<T>(r, y, lift, 1, origin), m3 = line_moment<T>(r, y, lift, 2, origin);
     const std::array<T, 2> gb1 = center_of_mass_xy_from_b1<T>(r, y, lift);
     const T gx = y[0] + gb1[0], gy = y[1] + gb1[1];
     return {m2[0] * n2 + m3[0] * n3 - gy * det, m2[1] * n2 + m3[1] * n3 + gx * det, m2[2] * n2 + m3[2] * n3};
-}
-
-// det A of the force rows (10a)-(10c), A = [c1 c2 c3]: where it does not vanish, R2's cleared
-// equations (11d)-(11f) are the equilibrium equations with the tensions t = Q n / det A; their
-// extra roots lie where it does (the cables coplanar).
-template <class T, class Lift>
-T force_rows_determinant(const CanonicalRobot& r, const T* y, Lift lift) {
-    T c[3][3];
-    for (int i = 0; i < 3; ++i)
-        for (int k = 0; k < 3; ++k) c[i][k] = y[3 * i + k] - lift(r.a[i](k));
-    auto cross_z = [&](int i, int j) { return c[i][0] * c[j][1] - c[i][1] * c[j][0]; };
-    return c[0][2] * cross_z(1, 2) + c[1][2] * cross_z(2, 0) + c[2][2] * cross_z(0, 1);
 }
 
 }  // namespace cdpr::model::detail

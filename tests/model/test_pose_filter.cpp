@@ -31,13 +31,25 @@ bool same(const Box& a, const Box& b) {
     return true;
 }
 
+// The result of a filter on a box: its verdict and, when kept, the box.
+struct Filtered {
+    solve::FilterResult result;
+    Box box;
+    bool operator==(const Filtered& o) const { return result == o.result && (result != solve::FilterResult::Kept || same(box, o.box)); }
+};
+
+Filtered run(const model::PoseBoxFilter& filter, Box box) {
+    const solve::FilterResult r = filter(box);
+    return {r, box};
+}
+
 }  // namespace
 
 TEST_CASE("R2's pose filter skips the equilibrium step only where det A keeps its sign", "[model][pose_filter][property]") {
     std::mt19937_64 rng(20261224);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const double inf = std::numeric_limits<double>::infinity();
-    int robots = 0, skipped = 0, ran = 0, sign_changes = 0;
+    int robots = 0, skipped = 0, ran = 0;
     for (int attempts = 0; robots < 10; ++attempts) {
         REQUIRE(attempts < 1000);
         const auto known = test::random_known_equilibrium(rng);
@@ -49,6 +61,7 @@ TEST_CASE("R2's pose filter skips the equilibrium step only where det A keeps it
         const std::array<Interval, 3> range{Interval(0.0, inf), Interval(0.0, inf), Interval(0.0, inf)};
         const model::PoseBoxFilter gated(r, range, model::PoseFilter::Equilibrium, true);
         const model::PoseBoxFilter always(r, range, model::PoseFilter::Equilibrium, false);
+        const model::PoseBoxFilter never(r, range, model::PoseFilter::Tensions);
         for (int k = 0; k < 2000; ++k) {
             // Boxes of 1e-3 .. 3 m around a point near the known pose.
             const double w = std::pow(10.0, -3.0 + 3.5 * u(rng));
@@ -57,37 +70,35 @@ TEST_CASE("R2's pose filter skips the equilibrium step only where det A keeps it
                 const double c = y[i] + w * (u(rng) - 0.5);
                 box[i] = Interval(c - w * u(rng), c + w * u(rng));
             }
-            Box g = box, a = box;
-            const auto fg = gated(g), fa = always(a);
-            if (fg == fa && (fg != solve::FilterResult::Kept || same(g, a))) {
-                ++ran;  // the same result: the step ran, or it did not narrow
+            const Filtered g = run(gated, box), a = run(always, box), t = run(never, box);
+            if (a == t) continue;  // the step changes nothing here: nothing to tell
+            if (g == a) {
+                ++ran;
                 continue;
             }
+            // Otherwise the step was skipped: the gated filter's result is step 1's alone...
             ++skipped;
-            // Skipping may only keep more: never a box the step keeps narrower than it.
-            CHECK(fg == solve::FilterResult::Kept);
-            if (fa == solve::FilterResult::Kept)
-                for (int i = 0; i < 9; ++i) CHECK((g[i].lo() <= a[i].lo() && a[i].hi() <= g[i].hi()));
-            // And only where det A has one sign: at corners and random points of the box the
-            // step was skipped on (step 1's output, which may be narrower than the input).
+            REQUIRE(g == t);
+            // ... and only where det A has one sign: at corners and random points of the box it
+            // was skipped on (step 1's output, which may be narrower than the input).
             int sign = 0;
-            for (int s = 0; s < 64; ++s) {
+            bool changes = false;
+            for (int s = 0; s < 64 && !changes; ++s) {
                 double pt[9];
                 for (int i = 0; i < 9; ++i)
-                    pt[i] = s < 32 ? ((s >> (i % 5)) & 1 ? g[i].hi() : g[i].lo()) : g[i].lo() + u(rng) * g[i].width();
+                    pt[i] = s < 32 ? ((s >> (i % 5)) & 1 ? g.box[i].hi() : g.box[i].lo()) : g.box[i].lo() + u(rng) * g.box[i].width();
                 const double d = det_a(r, pt);
                 const int sd = d > 0 ? 1 : d < 0 ? -1 : 0;
                 if (sign == 0) sign = sd;
-                else if (sd != 0 && sd != sign) {
-                    ++sign_changes;
-                    FAIL_CHECK("skipped on a box where det A changes sign");
-                    break;
-                }
+                changes = sd != 0 && sd != sign;
             }
+            CHECK_FALSE(changes);
         }
     }
-    INFO("skipped " << skipped << ", ran " << ran << ", sign changes " << sign_changes);
-    CHECK(skipped > 50);  // the test sees both cases
+    // Both cases occur where the step matters: skipped (it would have narrowed or emptied the
+    // box) and run.
+    INFO("skipped " << skipped << ", ran " << ran);
+    CHECK(skipped > 50);
     CHECK(ran > 50);
 }
 
@@ -102,9 +113,9 @@ TEST_CASE("R2's pose filter runs the equilibrium step on a box around a singular
             box[3 * i + k] = Interval(c - 0.05, c + 0.05);
         }
     const std::array<Interval, 3> range{Interval(0.0, 2.0), Interval(0.0, 2.0), Interval(0.0, 2.0)};
-    Box g = box, a = box;
-    const auto fg = model::PoseBoxFilter(r, range, model::PoseFilter::Equilibrium, true)(g);
-    const auto fa = model::PoseBoxFilter(r, range, model::PoseFilter::Equilibrium, false)(a);
-    CHECK(fg == fa);
-    if (fg == solve::FilterResult::Kept) CHECK(same(g, a));
+    const Filtered g = run(model::PoseBoxFilter(r, range, model::PoseFilter::Equilibrium, true), box);
+    const Filtered a = run(model::PoseBoxFilter(r, range, model::PoseFilter::Equilibrium, false), box);
+    const Filtered t = run(model::PoseBoxFilter(r, range, model::PoseFilter::Tensions), box);
+    CHECK_FALSE(a == t);  // the step matters on this box
+    CHECK(g == a);
 }

@@ -8,12 +8,15 @@
 //    times those tensions, which narrows the pose and may prove the box empty. For R2 with the
 //    force rows only where det A of those rows may vanish on the box: elsewhere R2's cleared
 //    equations are the equilibrium equations (minor_equations.hpp), their extra roots lie where it
-//    vanishes, and the step pruned too little to pay (docs/performance.md "Formulations").
+//    vanishes, and on the robot population the step there cost more than the boxes it saved
+//    (docs/performance.md, "R2's equilibrium step only where the force rows may be singular").
 // Sound: an equilibrium with tensions in range, in the box, satisfies both, and skipping step 2
 // only keeps more. Where the tension system is singular step 1 narrows nothing, and the box is
 // kept unless step 2 empties it.
 // Step 2 prunes what the minors of R2 and R3 cannot: with step 1 alone R2 does not finish
-// Example 2 (its cleared equations vanish on whole curves where the tension system is singular).
+// Example 2 (its cleared equations vanish on whole curves where the tension system is singular),
+// and R3 takes 6x the boxes there (148,769 instead of 24,185, `bench_formulations
+// --tension-filter-only`).
 // solver.tension_filter chooses (PoseFilter).
 #include <array>
 #include <memory>
