@@ -25,9 +25,7 @@ PoseBoxFilter::PoseBoxFilter(const CanonicalRobot& robot, const std::array<Inter
 }
 
 bool PoseBoxFilter::forces_may_be_singular(const Box& y) const {
-    Interval pose[9];
-    for (int i = 0; i < 9; ++i) pose[i] = y[i];
-    return detail::force_rows_adjugate<Interval>(robot_, pose, [](double c) { return Interval(c); }).det.contains_zero();
+    return detail::force_rows_adjugate<Interval>(robot_, y.begin(), [](double c) { return Interval(c); }).det.contains_zero();
 }
 
 solve::FilterResult PoseBoxFilter::operator()(Box& pose) const {
