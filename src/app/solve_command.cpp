@@ -345,15 +345,20 @@ int run_solve(const CliArgs& args, const boost::mpi::communicator* world) {
                     " certified, " + std::to_string(summary.uncertain) +
                     (summary.uncertain == 1 ? " uncertain box that may hold more (or none)"
                                             : " uncertain boxes that may hold more (or none)");
-        char line[512];
-        std::snprintf(line, sizeof line, "%s%s in %.2f s, %llu boxes; written to %s", found.c_str(),
+        // With a cap, the final line says how many boxes the cap alone discarded: a user sees at
+        // the end whether equilibria may lie beyond it.
+        std::string cap;
+        if (first.tension_capped())
+            cap = " (" + std::to_string(summary.stats.beyond_cap) + " discarded for needing a tension above the cap of " +
+                  io::shortest(first.tension_max()) + " N, search.tension_max)";
+        else if (summary.stats.beyond_cap > 0)
+            cap = " (" + std::to_string(summary.stats.beyond_cap) +
+                  " discarded for needing a tension above the caps in search.domain)";
+        char line[768];
+        std::snprintf(line, sizeof line, "%s%s in %.2f s, %llu boxes%s; written to %s", found.c_str(),
                       config.batch ? (" over " + std::to_string(config.lengths.size()) + " instances").c_str() : "",
-                      summary.total_s, static_cast<unsigned long long>(summary.stats.boxes), shown_dir.string().c_str());
-        if (first.tension_capped() || summary.stats.beyond_cap > 0)
-            std::cout << (first.tension_capped() ? "Tension cap " + io::shortest(first.tension_max()) + " N (search.tension_max): "
-                                                 : std::string("Tension caps in search.domain: "))
-                      << summary.stats.beyond_cap << (summary.stats.beyond_cap == 1 ? " box" : " boxes")
-                      << " discarded for needing more.\n";
+                      summary.total_s, static_cast<unsigned long long>(summary.stats.boxes), cap.c_str(),
+                      shown_dir.string().c_str());
         if (config.slack_cables)
             std::cout << "One-cable families (the platform hanging on one cable, free to turn about it): " << summary.family_arcs
                       << (summary.family_arcs == 1 ? " arc" : " arcs") << ", in " << (shown_dir / "families.csv").string() << ".\n";

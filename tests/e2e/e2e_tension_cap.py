@@ -3,11 +3,10 @@
 equilibrium with tau1 = 3.38 |load|, which a cap of 2 |load| (the old default) dropped.
 
 - By default (no search.tension_max) every equilibrium is found, that one included, with the
-  formulation (R1, the default) recorded in summary.json, and no cap line.
+  formulation (R1, the default) recorded in summary.json, and no cap count.
 - R2 and R3 asked for explicitly without a cap find the same equilibria.
-- With --tension-max 2 |load| it is not found, and the run says that the tensions were capped
-  (the line before the final one) and how many boxes the cap discarded (summary.json
-  stats.discarded_beyond_cap, also in the line).
+- With --tension-max 2 |load| it is not found, and the run's final line says that the tensions
+  were capped and how many boxes the cap discarded (summary.json stats.discarded_beyond_cap).
 
 Usage: e2e_tension_cap.py CDPR_DGP SOURCE_DIR
 """
@@ -49,8 +48,8 @@ def main():
                 failures.append(f"default: the known equilibrium (tau1 {known[9]:.3f} N) is not among {len(rows)} solutions")
             if summary["formulation"] != {"used": "R1", "chosen_by": "default"}:
                 failures.append(f"default: formulation {summary['formulation']}")
-            if "Tension cap" in r.stdout:
-                failures.append(f"default: a cap line without a cap: {r.stdout.strip().splitlines()[-2:]}")
+            if "above the cap" in r.stdout:
+                failures.append(f"default: a cap count without a cap: {r.stdout.strip().splitlines()[-1:]}")
             count = len(rows)
             print(f"  default: {count} equilibria, the known one among them, {summary['formulation']}")
             for f in ("R2", "R3"):
@@ -69,10 +68,9 @@ def main():
                 failures.append("capped: the equilibrium above the cap was reported")
             lines = r.stdout.strip().splitlines()
             discarded = summary["stats"]["discarded_beyond_cap"]
-            box = "box" if discarded == 1 else "boxes"
-            want = f"Tension cap {cap} N (search.tension_max): {discarded} {box} discarded for needing more."
-            if len(lines) < 2 or lines[-2] != want:
-                failures.append(f"capped: want a line starting {want!r}, got {lines[-2:]}")
+            want = f" boxes ({discarded} discarded for needing a tension above the cap of {cap} N, search.tension_max); written to "
+            if not lines or want not in lines[-1]:
+                failures.append(f"capped: want the final line to hold {want!r}, got {lines[-1:]}")
             print(f"  capped at {cap} N: {len(rows)} equilibria, {discarded} boxes discarded beyond the cap")
     finish(failures)
 

@@ -3,7 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <optional>
+#include <random>
 
+#include "known_equilibrium.hpp"
 #include "paper_examples.hpp"
 #include "solve_and_report.hpp"
 
@@ -11,21 +14,25 @@ using namespace cdpr;
 
 namespace {
 
-model::ProblemSpec scaled(int which, double factor, double tension_max_per_load = 2.0) {
-    auto spec = test::paper_example(which);
+// tension_max_per_load: the cap in units of |load|; nullopt: no cap (the default).
+model::ProblemSpec scaled(model::ProblemSpec spec, double factor, std::optional<double> tension_max_per_load) {
     spec.instance.robot.load *= factor;
-    spec.tension_max = tension_max_per_load * spec.instance.robot.load.norm();
+    spec.tension_max.reset();
+    if (tension_max_per_load) spec.tension_max = *tension_max_per_load * spec.instance.robot.load.norm();
     return spec;
 }
 
-}  // namespace
+model::ProblemSpec scaled(int which, double factor, std::optional<double> tension_max_per_load = 2.0) {
+    return scaled(test::paper_example(which), factor, tension_max_per_load);
+}
 
-TEST_CASE("a load scaled by a power of 2 gives exactly the same search, tensions scaled", "[model][units]") {
-    const test::Reported plain = test::solve_and_report(scaled(2, 1.0));
-    REQUIRE(plain.solutions.size() == 5);
+// The same search, tensions scaled: the same boxes and points bit for bit.
+void check_power_of_two(const model::ProblemSpec& spec, std::optional<double> cap) {
+    const test::Reported plain = test::solve_and_report(scaled(spec, 1.0, cap));
+    REQUIRE(!plain.solutions.empty());
     for (const double factor : {0x1p-4, 0x1p3, 0x1p10}) {
         INFO("load x " << factor);
-        const test::Reported s = test::solve_and_report(scaled(2, factor));
+        const test::Reported s = test::solve_and_report(scaled(spec, factor, cap));
         CHECK(s.boxes == plain.boxes);
         REQUIRE(s.solutions.size() == plain.solutions.size());
         for (std::size_t k = 0; k < s.solutions.size(); ++k) {
@@ -36,17 +43,39 @@ TEST_CASE("a load scaled by a power of 2 gives exactly the same search, tensions
     }
 }
 
+}  // namespace
+
+TEST_CASE("a load scaled by a power of 2 gives exactly the same search, tensions scaled", "[model][units]") {
+    SECTION("Example 2, capped at 2 |load|") { check_power_of_two(test::paper_example(2), 2.0); }
+    SECTION("Example 2, no cap") { check_power_of_two(test::paper_example(2), std::nullopt); }
+    SECTION("random robots, no cap") {
+        // Without a cap the tensions are bounded by the six-row bound, the tension directions,
+        // R3's minors and Newton in homogeneous tensions: each must be in units of |load| too.
+        std::mt19937_64 rng(2026);
+        int robots = 0;
+        while (robots < 3) {
+            const auto k = test::random_known_equilibrium(rng);
+            if (!k) continue;
+            ++robots;
+            INFO("robot " << robots);
+            check_power_of_two(k->spec, std::nullopt);
+        }
+    }
+}
+
 TEST_CASE("a load in newtons (x 9.81, x 1000) costs the same boxes to within 10 %", "[model][units]") {
-    for (const int which : {1, 2}) {
-        const test::Reported plain = test::solve_and_report(scaled(which, 1.0));
-        for (const double factor : {9.81, 1000.0}) {
-            INFO("example " << which << ", load x " << factor);
-            const test::Reported s = test::solve_and_report(scaled(which, factor));
-            CHECK(std::fabs(double(s.boxes) - double(plain.boxes)) <= 0.1 * double(plain.boxes));
-            REQUIRE(s.solutions.size() == plain.solutions.size());
-            for (std::size_t k = 0; k < s.solutions.size(); ++k)
-                for (int i = 9; i < 12; ++i)
-                    CHECK(std::fabs(s.solutions[k].point[i] - plain.solutions[k].point[i] * factor) < 1e-9 * factor);
+    for (const std::optional<double> cap : {std::optional<double>(2.0), std::optional<double>()}) {
+        for (const int which : {1, 2}) {
+            const test::Reported plain = test::solve_and_report(scaled(which, 1.0, cap));
+            for (const double factor : {9.81, 1000.0}) {
+                INFO("example " << which << (cap ? ", capped at 2 |load|" : ", no cap") << ", load x " << factor);
+                const test::Reported s = test::solve_and_report(scaled(which, factor, cap));
+                CHECK(std::fabs(double(s.boxes) - double(plain.boxes)) <= 0.1 * double(plain.boxes));
+                REQUIRE(s.solutions.size() == plain.solutions.size());
+                for (std::size_t k = 0; k < s.solutions.size(); ++k)
+                    for (int i = 9; i < 12; ++i)
+                        CHECK(std::fabs(s.solutions[k].point[i] - plain.solutions[k].point[i] * factor) < 1e-9 * factor);
+            }
         }
     }
 }
