@@ -26,8 +26,9 @@ model::ProblemSpec scaled(int which, double factor, std::optional<double> tensio
     return scaled(test::paper_example(which), factor, tension_max_per_load);
 }
 
-// The same search, tensions scaled: the same boxes and points bit for bit.
-void check_power_of_two(const model::ProblemSpec& spec, std::optional<double> cap) {
+// The same search, tensions scaled: the same boxes and points bit for bit. Returns the number of
+// solutions.
+std::size_t check_power_of_two(const model::ProblemSpec& spec, std::optional<double> cap) {
     const test::Reported plain = test::solve_and_report(scaled(spec, 1.0, cap));
     REQUIRE(!plain.solutions.empty());
     for (const double factor : {0x1p-4, 0x1p3, 0x1p10}) {
@@ -41,13 +42,14 @@ void check_power_of_two(const model::ProblemSpec& spec, std::optional<double> ca
             CHECK(s.solutions[k].verified);
         }
     }
+    return plain.solutions.size();
 }
 
 }  // namespace
 
 TEST_CASE("a load scaled by a power of 2 gives exactly the same search, tensions scaled", "[model][units]") {
-    SECTION("Example 2, capped at 2 |load|") { check_power_of_two(test::paper_example(2), 2.0); }
-    SECTION("Example 2, no cap") { check_power_of_two(test::paper_example(2), std::nullopt); }
+    SECTION("Example 2, capped at 2 |load|") { CHECK(check_power_of_two(test::paper_example(2), 2.0) == 5); }
+    SECTION("Example 2, no cap") { CHECK(check_power_of_two(test::paper_example(2), std::nullopt) == 5); }
     SECTION("random robots, no cap") {
         // Without a cap the tensions are bounded by the six-row bound, the tension directions,
         // R3's minors and Newton in homogeneous tensions: each must be in units of |load| too.
